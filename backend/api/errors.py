@@ -1,0 +1,55 @@
+"""Exception handlers: bad input answers 4xx with the field named, never 500.
+
+Validation errors keep FastAPI's shape (`{"detail": [{"loc", "msg", "type"}]}`) so that a client
+handles every refusal of a field the same way, whether pydantic or a service limit found it.
+"""
+
+from __future__ import annotations
+
+import logging
+
+from fastapi import FastAPI, Request, status
+from fastapi.responses import JSONResponse
+from sqlalchemy.exc import DataError, IntegrityError
+
+from backend.checking import CheckerUnavailable
+from backend.documents import DocumentError
+
+logger = logging.getLogger(__name__)
+
+
+def field_error(
+    loc: list[str | int], message: str, kind: str = "value_error", status_code: int = 422
+) -> JSONResponse:
+    return JSONResponse({"detail": [{"loc": loc, "msg": message, "type": kind}]}, status_code=status_code)
+
+
+async def _document_error(_request: Request, exc: DocumentError) -> JSONResponse:
+    kind = "too_large" if exc.status == 413 else "value_error"
+    return field_error(exc.loc, exc.message, kind, exc.status)
+
+
+async def _integrity_error(_request: Request, exc: IntegrityError) -> JSONResponse:
+    logger.info("integrity error: %s", exc.orig)
+    return JSONResponse({"detail": "conflicts with stored data (a name already taken?)"}, status_code=409)
+
+
+async def _data_error(_request: Request, exc: DataError) -> JSONResponse:
+    logger.info("data error: %s", exc.orig)
+    return JSONResponse({"detail": "a value cannot be stored (out of range or invalid)"}, status_code=422)
+
+
+async def _recursion_error(_request: Request, _exc: RecursionError) -> JSONResponse:
+    return field_error(["body"], "nested too deeply")
+
+
+async def _checker_unavailable(_request: Request, exc: CheckerUnavailable) -> JSONResponse:
+    return JSONResponse({"detail": str(exc)}, status_code=status.HTTP_503_SERVICE_UNAVAILABLE)
+
+
+def install(app: FastAPI) -> None:
+    app.add_exception_handler(DocumentError, _document_error)
+    app.add_exception_handler(IntegrityError, _integrity_error)
+    app.add_exception_handler(DataError, _data_error)
+    app.add_exception_handler(RecursionError, _recursion_error)
+    app.add_exception_handler(CheckerUnavailable, _checker_unavailable)

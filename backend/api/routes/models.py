@@ -1,0 +1,265 @@
+"""Behavior models: list, create, import, get, rename, export, members."""
+
+from __future__ import annotations
+
+import json
+import re
+from typing import Annotated, Literal
+
+import yaml
+from fastapi import APIRouter, File, Form, HTTPException, Query, UploadFile, status
+from fastapi.responses import Response
+
+from backend.api.deps import CurrentUser, Reader, SessionDep, SettingsDep
+from backend.api.permissions import authorize
+from backend.api.wire import model_detail
+from backend.checking import check_or_none
+from backend.crud import models as crud
+from backend.crud import users
+from backend.crud.revisions import get_revision, head_of
+from backend.documents import DocumentError, check_shape, enforce_limits, from_yaml_value
+from backend.models import Membership, Model, User
+from backend.schemas import (
+    MemberPublic,
+    MemberSet,
+    Message,
+    ModelCreate,
+    ModelDetail,
+    ModelPublic,
+    ModelUpdate,
+)
+
+router = APIRouter(prefix="/models", tags=["models"])
+
+NOT_FOUND = {404: {"model": Message, "description": "No such model, or you may not read it."}}
+
+
+def _name_of(name: str | None, document: dict, limits_name: int) -> str:
+    if name:
+        return name
+    candidate = document.get("name")
+    if isinstance(candidate, str) and candidate.strip() and len(candidate) <= limits_name:
+        return candidate.strip()
+    raise DocumentError(["body", "name"], "give a name, or a document with a `name`")
+
+
+def _create(session, settings, user: User, name: str | None, document: dict, message: str, visibility: str):
+    enforce_limits(document, settings.limits)
+    model_name = _name_of(name, document, settings.limits.max_name_chars)
+    check = check_or_none(document)
+    model, revision = crud.create_model(
+        session,
+        name=model_name,
+        document=document,
+        message=message,
+        author=user,
+        visibility=visibility,
+        check=check,
+    )
+    return model_detail(session, model, revision, "owner")
+
+
+@router.get("", summary="List models", response_model=list[ModelPublic])
+def list_models(user: Reader, session: SessionDep, settings: SettingsDep) -> list[ModelPublic]:
+    """The models you may read, each with the head revision of its default branch."""
+    rows = crud.visible_models(session, user, anonymous_read=settings.allow_anonymous_read)
+    return [ModelPublic(id=m.id, name=m.name, head=head) for m, head in rows]
+
+
+@router.post(
+    "",
+    summary="Create a model",
+    response_model=ModelDetail,
+    status_code=status.HTTP_201_CREATED,
+    responses={413: {"description": "A limit (processors, code length) was exceeded."}},
+)
+def create_model(
+    body: ModelCreate, user: CurrentUser, session: SessionDep, settings: SettingsDep
+) -> ModelDetail:
+    """A new model with `document` as its first revision; you become its owner. Checked, stored either way."""
+    return _create(session, settings, user, body.name, body.document, body.message, body.visibility)
+
+
+def _parse_upload(filename: str, data: bytes) -> dict:
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise DocumentError(["file"], f"not UTF-8 text: {exc}") from None
+    try:
+        if filename.lower().endswith(".json"):
+            loaded = json.loads(text)
+        else:
+            loaded = yaml.safe_load(text)  # YAML 1.1 is a superset of JSON: .yaml, .yml, anything else
+    except (ValueError, yaml.YAMLError) as exc:
+        raise DocumentError(["file"], f"{filename}: not valid YAML/JSON: {exc}") from None
+    if not isinstance(loaded, dict):
+        raise DocumentError(["file"], f"{filename}: a model document must be a mapping at the top level")
+    return loaded
+
+
+@router.post(
+    "/import",
+    summary="Import a model file",
+    response_model=ModelDetail,
+    status_code=status.HTTP_201_CREATED,
+    responses={413: {"description": "The file exceeds a limit."}},
+)
+def import_model(
+    file: Annotated[UploadFile, File(description="A model document, YAML (.yaml/.yml) or JSON (.json).")],
+    user: CurrentUser,
+    session: SessionDep,
+    settings: SettingsDep,
+    name: Annotated[str | None, Form(max_length=200)] = None,
+    visibility: Annotated[Literal["private", "users"], Form()] = "private",
+) -> ModelDetail:
+    """Create a model from an uploaded YAML or JSON file (the same document `dd-designer check` reads)."""
+    filename = file.filename or "upload"
+    raw = _parse_upload(filename, file.file.read())
+    # Bound size and depth before converting: nested YAML aliases expand far beyond the file size.
+    check_shape(raw, settings.limits, ["file"])
+    document = from_yaml_value(raw)
+    name = name.strip() if name and name.strip() else None
+    return _create(session, settings, user, name, document, f"Imported from {filename}", visibility)
+
+
+@router.get(
+    "/{model_id}",
+    summary="Get a model and its head revision",
+    response_model=ModelDetail,
+    responses=NOT_FOUND,
+)
+def read_model(model_id: int, user: Reader, session: SessionDep, settings: SettingsDep) -> ModelDetail:
+    """The model with the head revision of its default branch, including its `document`."""
+    model, role = authorize(session, user, model_id, "read", anonymous_read=settings.allow_anonymous_read)
+    return model_detail(session, model, head_of(session, model), role)
+
+
+@router.patch(
+    "/{model_id}",
+    summary="Rename a model or change its visibility",
+    response_model=ModelDetail,
+    responses={**NOT_FOUND, 403: {"model": Message}, 422: {"description": "No such branch."}},
+)
+def update_model(
+    model_id: int, body: ModelUpdate, user: CurrentUser, session: SessionDep, settings: SettingsDep
+) -> ModelDetail:
+    model, role = authorize(session, user, model_id, "manage", anonymous_read=settings.allow_anonymous_read)
+    if body.default_branch is not None:
+        if head_of(session, model, body.default_branch) is None:
+            raise DocumentError(["body", "default_branch"], f"no branch {body.default_branch!r}")
+        model.default_branch = body.default_branch
+    if body.name is not None:
+        model.name = body.name
+    if body.visibility is not None:
+        model.visibility = body.visibility
+    session.commit()
+    return model_detail(session, model, head_of(session, model), role)
+
+
+def _download_name(name: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", name).strip("._") or "model"
+
+
+@router.get(
+    "/{model_id}/export",
+    summary="Download a model document",
+    response_class=Response,
+    responses={
+        200: {
+            "description": "The document as a file (Content-Disposition: attachment).",
+            "content": {"application/yaml": {}, "application/json": {}},
+        },
+        **NOT_FOUND,
+    },
+)
+def export_model(
+    model_id: int,
+    user: Reader,
+    session: SessionDep,
+    settings: SettingsDep,
+    format: Annotated[Literal["yaml", "json"], Query(description="File format.")] = "yaml",
+    revision: Annotated[int | None, Query(description="A revision id (default: the head).")] = None,
+) -> Response:
+    model, _role = authorize(session, user, model_id, "read", anonymous_read=settings.allow_anonymous_read)
+    rev = head_of(session, model) if revision is None else get_revision(session, model.id, revision)
+    if rev is None:
+        raise HTTPException(status.HTTP_404_NOT_FOUND, f"no revision {revision} of model {model_id}")
+    if format == "json":
+        body = json.dumps(rev.document, indent=2, ensure_ascii=False) + "\n"
+        media_type = "application/json"
+    else:
+        body = yaml.safe_dump(rev.document, sort_keys=False, allow_unicode=True)
+        media_type = "application/yaml"
+    filename = f"{_download_name(model.name)}.{format}"
+    return Response(
+        body.encode("utf-8"),
+        media_type=media_type,
+        headers={"Content-Disposition": f'attachment; filename="{filename}"', "X-Revision": str(rev.id)},
+    )
+
+
+@router.get(
+    "/{model_id}/members",
+    summary="List a model's members",
+    response_model=list[MemberPublic],
+    responses=NOT_FOUND,
+)
+def list_members(
+    model_id: int, user: Reader, session: SessionDep, settings: SettingsDep
+) -> list[MemberPublic]:
+    authorize(session, user, model_id, "read", anonymous_read=settings.allow_anonymous_read)
+    return [MemberPublic(user=m.user.name, role=m.role) for m in crud.members(session, model_id)]
+
+
+def _guard_last_owner(session, model: Model, member: Membership | None, new_role: str | None) -> None:
+    demoted = member is not None and member.role == "owner" and new_role != "owner"
+    if demoted and len(crud.owners(session, model.id)) == 1:
+        raise HTTPException(status.HTTP_409_CONFLICT, "a model keeps at least one owner")
+
+
+@router.put(
+    "/{model_id}/members/{username}",
+    summary="Give a user a role on a model",
+    response_model=MemberPublic,
+    responses={**NOT_FOUND, 403: {"model": Message}, 409: {"model": Message}},
+)
+def set_member(
+    model_id: int,
+    username: str,
+    body: MemberSet,
+    user: CurrentUser,
+    session: SessionDep,
+    settings: SettingsDep,
+) -> MemberPublic:
+    model, _role = authorize(session, user, model_id, "manage", anonymous_read=settings.allow_anonymous_read)
+    target = users.get_by_name(session, username)
+    if target is None:
+        raise HTTPException(status.HTTP_404_NOT_FOUND, f"no user {username!r}")
+    member = session.get(Membership, (model.id, target.id))
+    _guard_last_owner(session, model, member, body.role)
+    if member is None:
+        session.add(Membership(model_id=model.id, user_id=target.id, role=body.role))
+    else:
+        member.role = body.role
+    session.commit()
+    return MemberPublic(user=target.name, role=body.role)
+
+
+@router.delete(
+    "/{model_id}/members/{username}",
+    summary="Remove a user's role on a model",
+    response_model=Message,
+    responses={**NOT_FOUND, 403: {"model": Message}, 409: {"model": Message}},
+)
+def remove_member(
+    model_id: int, username: str, user: CurrentUser, session: SessionDep, settings: SettingsDep
+) -> Message:
+    model, _role = authorize(session, user, model_id, "manage", anonymous_read=settings.allow_anonymous_read)
+    target = users.get_by_name(session, username)
+    member = session.get(Membership, (model.id, target.id)) if target else None
+    if member is None:
+        raise HTTPException(status.HTTP_404_NOT_FOUND, f"{username!r} is not a member")
+    _guard_last_owner(session, model, member, None)
+    session.delete(member)
+    session.commit()
+    return Message(detail="removed")

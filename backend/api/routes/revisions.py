@@ -1,0 +1,132 @@
+"""Revisions and branches of a model, and saving (compare-and-set on the branch head)."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import APIRouter, HTTPException, Query, status
+from fastapi.responses import JSONResponse
+
+from backend.api.deps import CurrentUser, Reader, SessionDep, SettingsDep
+from backend.api.permissions import authorize
+from backend.api.wire import revision_public, revision_summaries
+from backend.checking import check_or_none
+from backend.crud import revisions as crud
+from backend.documents import DocumentError, enforce_limits
+from backend.schemas import (
+    BranchName,
+    BranchPublic,
+    Conflict,
+    Message,
+    RevisionCreate,
+    RevisionPublic,
+    RevisionSummary,
+)
+
+router = APIRouter(prefix="/models/{model_id}", tags=["revisions"])
+
+NOT_FOUND = {404: {"model": Message, "description": "No such model or revision, or you may not read it."}}
+
+
+@router.get("/revisions", summary="List revisions", response_model=list[RevisionSummary], responses=NOT_FOUND)
+def list_revisions(
+    model_id: int,
+    user: Reader,
+    session: SessionDep,
+    settings: SettingsDep,
+    branch: Annotated[BranchName | None, Query(description="Only revisions created on this branch.")] = None,
+    limit: Annotated[int, Query(ge=1, le=1000)] = 100,
+    offset: Annotated[int, Query(ge=0, le=10**9)] = 0,
+) -> list[RevisionSummary]:
+    """Newest first, without documents."""
+    authorize(session, user, model_id, "read", anonymous_read=settings.allow_anonymous_read)
+    rows = crud.list_revisions(session, model_id, branch=branch, limit=limit, offset=offset)
+    return revision_summaries(session, rows)
+
+
+@router.get(
+    "/revisions/{revision_id}", summary="Get a revision", response_model=RevisionPublic, responses=NOT_FOUND
+)
+def read_revision(
+    model_id: int, revision_id: int, user: Reader, session: SessionDep, settings: SettingsDep
+) -> RevisionPublic:
+    """One revision with its document and the checker's answer from when it was saved."""
+    authorize(session, user, model_id, "read", anonymous_read=settings.allow_anonymous_read)
+    revision = crud.get_revision(session, model_id, revision_id)
+    if revision is None:
+        raise HTTPException(status.HTTP_404_NOT_FOUND, f"no revision {revision_id} of model {model_id}")
+    return revision_public(session, revision)
+
+
+@router.get("/branches", summary="List branches", response_model=list[BranchPublic], responses=NOT_FOUND)
+def list_branches(
+    model_id: int, user: Reader, session: SessionDep, settings: SettingsDep
+) -> list[BranchPublic]:
+    model, _role = authorize(session, user, model_id, "read", anonymous_read=settings.allow_anonymous_read)
+    return [
+        BranchPublic(name=b.name, head=b.head_revision_id, created_at=b.created_at) for b in model.branches
+    ]
+
+
+@router.post(
+    "/revisions",
+    summary="Save a revision",
+    response_model=RevisionPublic,
+    status_code=status.HTTP_201_CREATED,
+    responses={
+        **NOT_FOUND,
+        403: {"model": Message, "description": "Saving takes the editor or owner role."},
+        409: {
+            "model": Conflict,
+            "description": "The branch head is not `base` any more; nothing was stored.",
+        },
+        413: {"description": "A limit (body size, processors, code length) was exceeded."},
+    },
+)
+def save_revision(
+    model_id: int,
+    body: RevisionCreate,
+    user: CurrentUser,
+    session: SessionDep,
+    settings: SettingsDep,
+    branch: Annotated[
+        BranchName | None, Query(description="Same as the body's `branch` (the body wins if both are given).")
+    ] = None,
+):
+    """Store `document` as a new revision after `base` on a branch (default: the model's default branch).
+
+    - 201: stored; the branch head is now the new revision.
+    - 409: another save moved the head first. Nothing was stored; the answer carries the current head.
+      Keep the draft by resubmitting against that head, or by saving it with `branch` set to a new
+      name: a branch that does not exist yet starts at the new revision (its parent is `base`).
+
+    The checker runs on every save and its answer is stored with the revision (`ok`, `check`).
+    A document with errors is stored as well, so that no work is lost; `ok` is then false.
+    """
+    model, _role = authorize(session, user, model_id, "write", anonymous_read=settings.allow_anonymous_read)
+    enforce_limits(body.document, settings.limits)
+    base = crud.get_revision(session, model.id, body.base)
+    if base is None:
+        raise DocumentError(["body", "base"], f"revision {body.base} is not a revision of model {model_id}")
+    # End the reading transaction before the (possibly slow) check: on SQLite a writer session holds
+    # the write lock from its first statement, and the check needs no database.
+    session.commit()
+    check = check_or_none(body.document)
+    outcome = crud.save(
+        session,
+        model,
+        base=base,
+        document=body.document,
+        message=body.message,
+        branch=body.branch or branch,
+        author=user,
+        check=check,
+    )
+    if isinstance(outcome, crud.Stale):
+        conflict = Conflict(
+            detail=f"branch {outcome.branch!r} moved on to revision {outcome.head.id}; your draft was not stored",
+            branch=outcome.branch,
+            head=revision_public(session, outcome.head),
+        )
+        return JSONResponse(conflict.model_dump(mode="json"), status_code=status.HTTP_409_CONFLICT)
+    return revision_public(session, outcome.revision)

@@ -1,0 +1,80 @@
+"""The service: `create_app(settings)` builds the FastAPI application.
+
+Routers live in backend/api/routes/, one module per concept, each exposing `router`; ROUTERS lists
+them. To extend the app (jobs, websockets), add a module there and its name to ROUTERS, or call
+`app.include_router(...)` on the result of create_app. The database is `app.state.db` (a
+backend.core.db.Database); routes get a session through the `SessionDep` alias (backend/api/deps.py).
+"""
+
+from __future__ import annotations
+
+import importlib
+from contextlib import asynccontextmanager
+
+from fastapi import FastAPI
+from fastapi.responses import RedirectResponse
+
+from backend.api import errors
+from backend.api.body_limit import BodyLimitMiddleware
+from backend.core.config import Settings
+from backend.core.db import Database
+
+# Modules of backend.api.routes whose `router` is mounted under /api, in the order /docs lists them.
+ROUTERS = ["auth", "users", "models", "revisions", "review", "platforms", "validate"]
+
+DESCRIPTION = """
+The DD-Designer service: stored Dual Dynamics behavior models with immutable revisions,
+live validation, team review, users and roles.
+
+**Authentication**: `POST /api/auth/login` sets an HttpOnly session cookie; scripts send a personal
+API token (`POST /api/users/me/tokens`) as `Authorization: Bearer ...`.
+
+**Saving**: `POST /api/models/{id}/revisions` with the `base` revision the draft started from.
+If the branch head moved meanwhile, the answer is 409 with the current head and nothing is stored;
+resubmit against the new head, or keep the draft by saving it on a new branch (`"branch": "NAME"`).
+Every save runs the checker and stores its answer with the revision: a document with errors is
+saved too (with `ok: false` and its diagnostics), so that nobody loses work.
+"""
+
+
+def create_app(settings: Settings | None = None, *, database: Database | None = None) -> FastAPI:
+    """Build the app for `settings` (default: from the environment). The schema must already be at
+    head: `dd-designer serve` and `dd-designer db upgrade` migrate, the app itself does not."""
+    settings = settings or Settings.from_env()
+    db = database or Database(settings)
+
+    @asynccontextmanager
+    async def lifespan(_app: FastAPI):
+        yield
+        if database is None:
+            db.dispose()
+
+    app = FastAPI(
+        title="DD-Designer",
+        version="0.1.0",
+        description=DESCRIPTION,
+        lifespan=lifespan,
+        openapi_tags=[
+            {"name": "auth", "description": "Sign in and out."},
+            {"name": "users", "description": "Users and personal API tokens."},
+            {"name": "models", "description": "Behavior models, import and export, members."},
+            {"name": "revisions", "description": "Immutable revisions, branches and saving."},
+            {"name": "review", "description": "Structural diff, comments and review verdicts."},
+            {"name": "platforms", "description": "Robot platforms (sensors, actuators, functions)."},
+            {"name": "validate", "description": "The checker on unsaved documents."},
+        ],
+    )
+    app.state.settings = settings
+    app.state.db = db
+    errors.install(app)
+    app.add_middleware(BodyLimitMiddleware, max_bytes=settings.limits.max_body_bytes)
+    for name in ROUTERS:
+        module = importlib.import_module(f"backend.api.routes.{name}")
+        app.include_router(module.router, prefix="/api")
+
+    @app.get("/", include_in_schema=False)
+    def root() -> RedirectResponse:
+        # Until the browser editor is served from here.
+        return RedirectResponse("/docs")
+
+    return app

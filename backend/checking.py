@@ -1,0 +1,57 @@
+"""The checker as the service runs it: on `POST /api/validate` and on every save.
+
+The checker lives in codegen (`codegen.check.check_document`); it never raises for a bad document,
+it answers with diagnostics. If it does raise, that is a checker bug: the service logs it and
+answers with one error diagnostic instead of a 500, so that a save is never lost to it.
+"""
+
+from __future__ import annotations
+
+import logging
+from typing import Any
+
+logger = logging.getLogger(__name__)
+
+# Diagnostic code of a checker crash (service-side; the checker's own codes are E*/W*/I* numbers).
+CHECKER_CRASH = "E_CHECKER_CRASH"
+
+
+class CheckerUnavailable(RuntimeError):
+    """codegen.check is not importable (the compiler front end is not installed)."""
+
+
+def check(document: dict[str, Any]) -> dict[str, Any]:
+    """The checker's answer `{"ok", "diagnostics", "schedule"}` for `document`."""
+    try:
+        from codegen.check import check_document
+    except ImportError as exc:
+        raise CheckerUnavailable(f"the checker (codegen.check) is not available: {exc}") from exc
+    try:
+        return check_document(document).to_json()
+    except Exception as exc:
+        logger.exception("the checker raised on a document")
+        return {
+            "ok": False,
+            "diagnostics": [
+                {
+                    "severity": "error",
+                    "code": CHECKER_CRASH,
+                    "message": f"the checker failed on this document ({type(exc).__name__}: {exc}); "
+                    "this is a bug in the checker, please report it",
+                    "processor": None,
+                    "state": None,
+                    "line": None,
+                    "column": None,
+                }
+            ],
+            "schedule": [],
+        }
+
+
+def check_or_none(document: dict[str, Any]) -> dict[str, Any] | None:
+    """Like `check`, but None when the checker is not installed (the revision is stored unchecked)."""
+    try:
+        return check(document)
+    except CheckerUnavailable:
+        logger.warning("storing a revision without checking it: codegen.check is not available")
+        return None

@@ -1,0 +1,75 @@
+"""Service settings: one immutable object built from the environment (or by tests, directly).
+
+`Settings.from_env()` reads `DD_DATABASE_URL`, `DD_DATA_DIR`, `DD_ALLOW_ANONYMOUS_READ` and the limits;
+everything else takes its value from the defaults below.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+# The repository root: migrations/, examples/ and platforms/ live next to the backend package.
+REPO_ROOT = Path(__file__).resolve().parents[2]
+
+
+def _env_flag(name: str) -> bool:
+    return os.environ.get(name, "").strip().lower() in {"1", "true", "yes", "on"}
+
+
+@dataclass(frozen=True)
+class Limits:
+    """Bounds on what a client may send; each is reported by name when exceeded (413 or 422)."""
+
+    max_body_bytes: int = 2 * 1024 * 1024
+    max_processors: int = 5_000
+    max_states: int = 20_000
+    max_code_chars: int = 64 * 1024
+    max_name_chars: int = 200
+    max_message_chars: int = 10_000
+    max_comment_chars: int = 20_000
+    max_document_depth: int = 64
+
+
+@dataclass(frozen=True)
+class Settings:
+    data_dir: Path = Path("data")
+    database_url: str | None = None
+    allow_anonymous_read: bool = False
+    session_cookie: str = "dd_session"
+    session_days: int = 14
+    # Secure cookies need HTTPS; the embedded default serves plain HTTP on loopback.
+    cookie_secure: bool = False
+    examples_dir: Path = REPO_ROOT / "examples"
+    platforms_dir: Path = REPO_ROOT / "platforms"
+    migrations_dir: Path = REPO_ROOT / "migrations"
+    limits: Limits = field(default_factory=Limits)
+
+    @classmethod
+    def from_env(cls, **overrides) -> Settings:
+        env = os.environ
+        limits = Limits(
+            max_body_bytes=int(env.get("DD_MAX_BODY_BYTES", Limits.max_body_bytes)),
+            max_processors=int(env.get("DD_MAX_PROCESSORS", Limits.max_processors)),
+            max_code_chars=int(env.get("DD_MAX_CODE_CHARS", Limits.max_code_chars)),
+        )
+        settings = cls(
+            data_dir=Path(env.get("DD_DATA_DIR", "data")),
+            database_url=env.get("DD_DATABASE_URL") or None,
+            allow_anonymous_read=_env_flag("DD_ALLOW_ANONYMOUS_READ"),
+            cookie_secure=_env_flag("DD_COOKIE_SECURE"),
+            limits=limits,
+        )
+        return replace(settings, **overrides)
+
+    @property
+    def url(self) -> str:
+        """The database URL: `DD_DATABASE_URL`, or the embedded SQLite file in the data folder."""
+        if self.database_url:
+            return self.database_url
+        return f"sqlite:///{(self.data_dir / 'dd-designer.sqlite3').resolve()}"
+
+    @property
+    def blob_dir(self) -> Path:
+        return self.data_dir / "blobs"

@@ -1,0 +1,77 @@
+"""First-run content: the shipped platforms (platforms/*.yaml) and example models (examples/*.yaml).
+
+Platforms are added when their name is not stored yet; examples only into a database without any
+model (a fresh one), readable by every signed-in user. A file that does not load is skipped with
+a note, never stops the service from starting.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import yaml
+from sqlalchemy import select
+from sqlalchemy.orm import Session
+
+from backend.checking import check_or_none
+from backend.core.config import Settings
+from backend.crud.models import create_model
+from backend.documents import DocumentError, content_hash, enforce_limits, from_yaml_value
+from backend.models import Model, Platform
+
+
+@dataclass
+class SeedReport:
+    platforms: list[str] = field(default_factory=list)
+    models: list[str] = field(default_factory=list)
+    skipped: list[str] = field(default_factory=list)
+
+
+def _load(path: Path) -> dict:
+    loaded = from_yaml_value(yaml.safe_load(path.read_text(encoding="utf-8")))
+    if not isinstance(loaded, dict):
+        raise DocumentError(["file"], "not a mapping at the top level")
+    return loaded
+
+
+def seed(session: Session, settings: Settings) -> SeedReport:
+    report = SeedReport()
+    known = set(session.scalars(select(Platform.name)))
+    for path in sorted(settings.platforms_dir.glob("*.yaml")):
+        try:
+            document = _load(path)
+        except (OSError, yaml.YAMLError, DocumentError) as exc:
+            report.skipped.append(f"{path.name}: {exc}")
+            continue
+        name = document.get("name") if isinstance(document.get("name"), str) else path.stem
+        if name in known:
+            continue
+        session.add(
+            Platform(name=name, document=document, content_hash=content_hash(document), source=path.name)
+        )
+        known.add(name)
+        report.platforms.append(name)
+    session.commit()
+
+    if session.scalar(select(Model.id).limit(1)) is not None:
+        return report
+    for path in sorted(settings.examples_dir.glob("*.yaml")):
+        try:
+            document = _load(path)
+            enforce_limits(document, settings.limits)
+        except (OSError, yaml.YAMLError, DocumentError) as exc:
+            report.skipped.append(f"{path.name}: {exc}")
+            continue
+        name = document.get("name") if isinstance(document.get("name"), str) else path.stem
+        create_model(
+            session,
+            name=name,
+            document=document,
+            message=f"Shipped example examples/{path.name}",
+            author=None,
+            visibility="users",
+            check=check_or_none(document),
+        )
+        report.models.append(name)
+    return report
