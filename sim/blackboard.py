@@ -1,0 +1,81 @@
+"""Team communication as the paper's blackboard (section 3.5): public states of team mates.
+
+Each cycle every present robot publishes its public states; each mate receives the message
+`latency` later (rounded to cycles, at least one: what is sent in a cycle is read in the next)
+unless it is lost (probability `loss`, drawn per message and receiver). A robot reads its mates'
+latest values as dynamic vectors; a mate that left, or whose messages stopped arriving for
+`stale` seconds, is simply not in them any more, and with no mates a vector is empty.
+"""
+
+from collections import deque
+from collections.abc import Mapping
+
+import numpy as np
+
+
+class TeamBlackboard:
+    def __init__(
+        self,
+        members: int,
+        cycle: float,
+        latency: float = 0.0,
+        loss: float = 0.0,
+        rng: np.random.Generator | None = None,
+        stale: float = 0.5,
+    ):
+        self.members = members
+        self.delay = max(1, round(latency / cycle))
+        self.loss = loss
+        self.stale_cycles = max(1, round(stale / cycle))
+        self.rng = rng if rng is not None else np.random.default_rng(0)
+        self.present = [True] * members
+        self.names: list[str] = []  # every public state name seen, in first-seen order
+        self._in_flight: deque = deque()  # (arrival cycle, sender, receivers, values)
+        self._inbox: list[dict[int, tuple[int, dict[str, float]]]] = [{} for _ in range(members)]
+
+    def publish(self, cycle: int, sender: int, values: Mapping[str, float]) -> None:
+        if not self.present[sender] or not values:
+            return
+        values = dict(values)
+        for name in values:
+            if name not in self.names:
+                self.names.append(name)
+        receivers = [r for r in range(self.members) if r != sender and self.present[r]]
+        if self.loss > 0.0 and receivers:
+            kept = self.rng.random(len(receivers)) >= self.loss
+            receivers = [r for r, k in zip(receivers, kept, strict=True) if k]
+        if receivers:
+            self._in_flight.append((cycle + self.delay, sender, receivers, values))
+
+    def deliver(self, cycle: int) -> None:
+        """Messages due by `cycle` arrive in the receivers' inboxes."""
+        while self._in_flight and self._in_flight[0][0] <= cycle:
+            arrival, sender, receivers, values = self._in_flight.popleft()
+            if not self.present[sender]:
+                continue
+            for r in receivers:
+                if self.present[r]:
+                    self._inbox[r][sender] = (arrival, values)
+
+    def mates(self, receiver: int, cycle: int) -> dict[str, list[float]]:
+        """The dynamic vectors of `receiver`: per public state, the values of its mates in mate order."""
+        vectors: dict[str, list[float]] = {name: [] for name in self.names}
+        inbox = self._inbox[receiver]
+        for sender in sorted(inbox):
+            arrival, values = inbox[sender]
+            if cycle - arrival >= self.stale_cycles or not self.present[sender]:
+                continue
+            for name, value in values.items():
+                vectors[name].append(value)
+        return vectors
+
+    def leave(self, robot: int) -> None:
+        """The robot's states are not distributed any longer; what it sent is forgotten."""
+        self.present[robot] = False
+        for inbox in self._inbox:
+            inbox.pop(robot, None)
+        self._inbox[robot] = {}
+
+    def join(self, robot: int) -> None:
+        self.present[robot] = True
+        self._inbox[robot] = {}

@@ -1,0 +1,284 @@
+"""The fixed-step loop of DDSim: sensors, controllers, team communication, world, referee, shots.
+
+Controllers are anything that follows `Controller` (the generated Python module, the generated
+C++ through ctypes, or a plain class in a test); the engine gets them from a factory
+`controller_factory(team, robot_index)` given by the caller, one per robot.
+"""
+
+import math
+import time as clock
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from dataclasses import field as dataclass_field
+from pathlib import Path
+from typing import Any, Protocol
+
+import numpy as np
+
+from sim.blackboard import TeamBlackboard
+from sim.field import Field
+from sim.noise import generators
+from sim.platform import RobotPlatform, load_platform
+from sim.referee import GoalScored, Referee
+from sim.scenario import Scenario, TeamEntry
+from sim.sensors import Sensors
+from sim.shots import ShotResult, ShotRunner
+from sim.trace import TraceWriter
+from sim.world import World
+
+ACTUATORS = ("u", "w", "kick")
+
+
+class Controller(Protocol):
+    """One robot's behavior system as the simulator drives it, once per cycle."""
+
+    monitor: Any  # a JSON-able description of the states (for the trace and the viewer), or None
+
+    def reset(self) -> None: ...
+
+    def step(
+        self, sensors: Mapping[str, Any], mates: Mapping[str, Sequence[float]] | None
+    ) -> Mapping[str, float]: ...
+
+    def public(self) -> Mapping[str, float]: ...
+
+    def trace(self) -> Sequence[float]: ...
+
+
+ControllerFactory = Callable[[TeamEntry, int], Controller]
+
+
+class ControllerFault(Exception):
+    """A controller raised or produced a value that is not a finite number; the run stopped."""
+
+    def __init__(self, team: str, robot: int, cycle: int, time: float, what: str, value: Any = None):
+        super().__init__(team, robot, cycle, what)
+        self.team, self.robot, self.cycle, self.time, self.what, self.value = (
+            team,
+            robot,
+            cycle,
+            time,
+            what,
+            value,
+        )
+        self.trace_path: Path | None = None
+
+    def __str__(self) -> str:
+        text = f"controller of {self.team} robot {self.robot} at cycle {self.cycle} (t = {self.time:.2f} s): {self.what}"
+        return text if self.value is None else f"{text} = {self.value!r}"
+
+    def public(self) -> dict:
+        return {
+            "team": self.team,
+            "robot": self.robot,
+            "cycle": self.cycle,
+            "time": self.time,
+            "what": self.what,
+        }
+
+
+@dataclass
+class RunResult:
+    metrics: dict
+    shots: list[ShotResult] = dataclass_field(default_factory=list)
+    trace_path: Path | None = None
+    fault: ControllerFault | None = None
+
+
+class Engine:
+    """A scenario ready to run: `step()` advances one cycle, `run()` to the end."""
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        field: Field,
+        controller_factory: ControllerFactory,
+        platform: RobotPlatform | None = None,
+        trace_path: str | Path | None = None,
+    ):
+        self.scenario, self.field = scenario, field
+        self.platform = platform or load_platform()
+        self.trace_path = Path(trace_path) if trace_path else None
+        self.dt = scenario.cycle
+        self.total_cycles = round(scenario.seconds / self.dt)
+        streams = generators(scenario.seed)
+        # (team index, robot index in team, robot entry) for every robot, in world order.
+        self.robots = [(t, i, r) for t, team in enumerate(scenario.teams) for i, r in enumerate(team.robots)]
+        self.world = World(
+            field,
+            self.platform,
+            [r.pose for _, _, r in self.robots],
+            [t for t, _, _ in self.robots],
+            [team.name for team in scenario.teams],
+            self.dt,
+        )
+        self.world.place_ball(scenario.ball.pos, scenario.ball.vel)
+        self.world.active[:] = [r.join <= 0.0 for _, _, r in self.robots]
+        self.sensors = Sensors(self.world, streams["sensors"] if scenario.noise else None)
+        self.referee = Referee(self.world)
+        c = scenario.comm
+        self.blackboards = [
+            TeamBlackboard(len(team.robots), self.dt, c.latency, c.loss, streams["comm"], c.stale)
+            for team in scenario.teams
+        ]
+        for (t, i, _), active in zip(self.robots, self.world.active, strict=True):
+            if not active:
+                self.blackboards[t].leave(i)
+        self.controllers = [controller_factory(scenario.teams[t], i) for t, i, _ in self.robots]
+        for ctrl in self.controllers:
+            ctrl.reset()
+        widths = [len(ctrl.trace()) for ctrl in self.controllers]
+        self.writer = TraceWriter(self.total_cycles, len(self.robots), widths, len(field.goals))
+        self.teams_scored = [g.defended_by for g in field.goals]
+        self.shots: ShotRunner | None = None
+        if scenario.shots is not None:
+            goal = next(g for g in field.goals if g.name == scenario.shots.goal)
+            defenders = [scenario.teams[t].name == goal.defended_by for t, _, _ in self.robots]
+            self.shots = ShotRunner(scenario.shots, goal, self.world, np.array(defenders))
+            self.shots.begin()
+        self.cycle = 0
+        self.fault: ControllerFault | None = None
+        self._command = np.zeros((len(self.robots), 3))
+        self._wall = 0.0
+
+    @property
+    def finished(self) -> bool:
+        done_shots = self.shots is not None and self.shots.done
+        return self.fault is not None or self.cycle >= self.total_cycles or done_shots
+
+    def step(self) -> bool:
+        """One cycle; False (and nothing done) when the run is over."""
+        if self.finished:
+            return False
+        w, k = self.world, self.cycle
+        self._join_and_leave(k * self.dt)
+        for board in self.blackboards:
+            board.deliver(k)
+        readings = self.sensors.read().robots()
+        states = []
+        command = self._command
+        command[:] = 0.0
+        for j, (t, i, _) in enumerate(self.robots):
+            if not w.active[j]:
+                states.append(None)
+                continue
+            try:
+                row, values = self._run_controller(j, t, i, readings[j], k)
+            except ControllerFault as fault:
+                self.fault = fault
+                return False
+            command[j] = row
+            states.append(values)
+        score = [self.referee.score[name] for name in self.teams_scored]
+        self.writer.record(k * self.dt, w.pose, w.ball, w.active, score, states)
+        w.step(command)
+        event = self.referee.observe()
+        if self.shots is not None:
+            if self.shots.update(event):
+                self._restart_robots()
+        elif event is not None:
+            self.referee.restart(event)
+            if isinstance(event, GoalScored):
+                self.sensors.reset_odometry()
+        self.cycle += 1
+        return True
+
+    def _run_controller(self, j: int, t: int, i: int, reading: dict, k: int):
+        team = self.scenario.teams[t].name
+        ctrl = self.controllers[j]
+        board = self.blackboards[t]
+        time = k * self.dt
+        try:
+            out = ctrl.step(reading, board.mates(i, k))
+            row = [float(out[name]) if name in out else math.nan for name in ACTUATORS]
+            board.publish(k, i, ctrl.public())
+            values = np.asarray(ctrl.trace(), dtype=np.float64)
+        except Exception as error:
+            raise ControllerFault(team, i, k, time, f"raised {type(error).__name__}: {error}") from error
+        for name, value in zip(ACTUATORS, row, strict=True):
+            if not math.isfinite(value):
+                what = f"actuator {name} missing" if name not in out else f"actuator {name}"
+                raise ControllerFault(team, i, k, time, what, None if name not in out else value)
+        if not np.isfinite(values).all():
+            bad = int(np.flatnonzero(~np.isfinite(values))[0])
+            raise ControllerFault(
+                team, i, k, time, f"state {state_name(ctrl.monitor, bad)}", float(values[bad])
+            )
+        return row, values
+
+    def _join_and_leave(self, now: float) -> None:
+        w = self.world
+        for j, (t, i, r) in enumerate(self.robots):
+            present = r.join <= now + 1e-9 and (r.leave is None or now < r.leave - 1e-9)
+            if present == w.active[j]:
+                continue
+            w.active[j] = present
+            if present:
+                w.place_robots([j])
+                self.sensors.reset_odometry([j])
+                self.controllers[j].reset()
+                self.blackboards[t].join(i)
+            else:
+                self.blackboards[t].leave(i)
+
+    def _restart_robots(self) -> None:
+        for ctrl, active in zip(self.controllers, self.world.active, strict=True):
+            if active:
+                ctrl.reset()
+        self.sensors.reset_odometry()
+        self.referee.forget_ball()
+
+    def run(self, progress: Callable[[int, int], None] | None = None) -> RunResult:
+        """Run to the end (or to a fault), save the trace if asked, and give the metrics."""
+        start = clock.perf_counter()
+        while self.step():
+            if progress is not None and self.cycle % 50 == 0:
+                progress(self.cycle, self.total_cycles)
+        self._wall += clock.perf_counter() - start
+        result = RunResult(self.metrics(), list(self.shots.results) if self.shots else [], fault=self.fault)
+        if self.trace_path is not None:
+            result.trace_path = self.save_trace(self.trace_path)
+            if self.fault is not None:
+                self.fault.trace_path = result.trace_path
+        return result
+
+    def metrics(self) -> dict:
+        seconds = self.cycle * self.dt
+        wall = self._wall
+        shots = self.shots.summary() if self.shots else {"total": 0, "on_target": 0, "saved": 0, "goals": 0}
+        metrics = {
+            "seconds": round(seconds, 9),
+            "cycles": self.cycle,
+            "wall_s": wall,
+            "realtime_factor": seconds / wall if wall > 0 else math.inf,
+            "score": dict(self.referee.score),
+            "shots": shots,
+            "shot_results": [s.public() for s in self.shots.results] if self.shots else [],
+        }
+        if self.fault is not None:
+            metrics["fault"] = self.fault.public()
+        return metrics
+
+    def save_trace(self, path: str | Path) -> Path:
+        meta = {
+            "scenario": self.scenario.model_dump(mode="json", by_alias=True),
+            "field": self.field.model_dump(mode="json"),
+            "cycle": self.dt,
+            "teams": [team.name for team in self.scenario.teams],
+            "score_teams": self.teams_scored,
+            "robots": [{"team": self.scenario.teams[t].name, "index": i} for t, i, _ in self.robots],
+            "monitors": [getattr(ctrl, "monitor", None) for ctrl in self.controllers],
+            "shots": [s.public() for s in self.shots.results] if self.shots else [],
+            "fault": self.fault.public() if self.fault else None,
+        }
+        team_of_robot = [t for t, _, _ in self.robots]
+        return self.writer.save(path, team_of_robot, meta)
+
+
+def state_name(monitor: Any, index: int) -> str:
+    """The name of state `index` from a monitor description ({"states": [{"name": ...}, ...]}), if any."""
+    try:
+        entry = monitor["states"][index]
+        return str(entry["name"] if isinstance(entry, Mapping) else entry)
+    except (TypeError, KeyError, IndexError):
+        return f"[{index}]"

@@ -1,0 +1,69 @@
+"""What the simulator needs from a platform file (platforms/gmd-robot.yaml): body limits and sensor models.
+
+Only the `body` and the `sim:` parameters are read here; the sensor and actuator interface
+itself belongs to the compiler (codegen), the simulator implements it.
+"""
+
+from pathlib import Path
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict
+
+from sim.document import load
+
+REPOSITORY = Path(__file__).resolve().parent.parent
+DEFAULT_PLATFORM = REPOSITORY / "platforms" / "gmd-robot.yaml"
+
+
+class Body(BaseModel):
+    model_config = ConfigDict(extra="allow")
+    radius: float
+    max_speed: float
+    max_accel: float
+    max_turn: float
+    max_turn_accel: float
+    kick_speed: float
+    kick_reach: float
+
+
+class SensorEntry(BaseModel):
+    model_config = ConfigDict(extra="allow")
+    name: str
+    type: str
+    range: tuple[float, float] | None = None
+    sim: dict | None = None
+
+
+class PlatformFile(BaseModel):
+    model_config = ConfigDict(extra="allow")
+    name: str
+    body: Body
+    sensors: list[SensorEntry]
+
+
+class RobotPlatform:
+    """The body and the simulated sensor parameters of one platform."""
+
+    def __init__(self, document: PlatformFile):
+        self.name = document.name
+        self.body = document.body
+        self.sensors = {s.name: s for s in document.sensors}
+        ir = self.sensors["ir"]
+        self.ir_mounts = np.array(ir.sim["mounts"], dtype=np.float64)
+        self.ir_range = tuple(ir.range)
+        self.ir_noise = float(ir.sim.get("noise", 0.0))
+        laser = self.sensors["laser"]
+        self.laser_beams = int(laser.type.split("[")[1].rstrip("]"))
+        self.laser_fov = float(laser.sim["fov"])
+        self.laser_max = float(laser.sim["max_range"])
+        self.laser_noise = float(laser.sim.get("noise", 0.0))
+        self.laser_mount = np.array(laser.sim.get("mount", [0.0, 0.0, 0.0]), dtype=np.float64)
+
+    def sensor_length(self, name: str) -> int:
+        """1 for a scalar sensor, n for `float[n]`."""
+        kind = self.sensors[name].type
+        return int(kind.split("[")[1].rstrip("]")) if "[" in kind else 1
+
+
+def load_platform(path: str | Path = DEFAULT_PLATFORM) -> RobotPlatform:
+    return RobotPlatform(load(PlatformFile, path))

@@ -1,0 +1,226 @@
+"""Simulated sensors of the platform file: laser, infrared, vision, odometry, bumper, robot id.
+
+All robots and all beams are computed at once (`Sensors.read` gives a `SensorFrame`, a
+structure of arrays); `SensorFrame.robot(i)` and `read_sensors` give the per-robot dictionaries
+the controllers take. Noise comes from one numpy Generator drawn in a fixed order, so a seed
+gives the same readings on every run; without a generator the sensors are exact.
+"""
+
+from dataclasses import dataclass
+from dataclasses import field as dataclass_field
+
+import numpy as np
+
+from sim.geometry import cast
+from sim.noise import OdometryModel, VisionModel
+from sim.world import World, wrap
+
+IMPLEMENTED = {
+    "ir", "laser", "ball_seen", "ball_angle", "ball_dist", "goal_opp_seen", "goal_opp_angle",
+    "goal_opp_dist", "goal_own_seen", "goal_own_angle", "goal_own_dist", "robot_seen", "robot_angle",
+    "robot_dist", "odo_x", "odo_y", "odo_phi", "bumper", "robot_id",
+}  # fmt: skip
+VISION_TARGETS = ("ball", "goal_opp", "goal_own", "robot")
+
+
+@dataclass
+class SensorFrame:
+    """Readings of all robots in one cycle: arrays (N, length) for vectors, (N,) for scalars."""
+
+    arrays: dict[str, np.ndarray] = dataclass_field(default_factory=dict)
+    kinds: dict[str, type] = dataclass_field(default_factory=dict)
+
+    def robot(self, i: int) -> dict:
+        return {name: self._value(name, i) for name in self.arrays}
+
+    def _value(self, name: str, i: int):
+        value = self.arrays[name][i]
+        return value if self.kinds[name] is np.ndarray else self.kinds[name](value)
+
+    def robots(self) -> list[dict]:
+        """One dictionary per robot: float64 arrays, Python bools, ints and floats."""
+        columns = {}
+        for name, values in self.arrays.items():
+            columns[name] = list(values) if self.kinds[name] is np.ndarray else values.tolist()
+        names = list(columns)
+        return [dict(zip(names, row, strict=True)) for row in zip(*columns.values(), strict=True)]
+
+
+class Sensors:
+    """The sensor models of a world's platform, with their noise state and odometry drift."""
+
+    def __init__(
+        self,
+        world: World,
+        rng: np.random.Generator | None = None,
+        vision: VisionModel = VisionModel(),
+        odometry: OdometryModel = OdometryModel(),
+    ):
+        platform = world.platform
+        unknown = sorted(set(platform.sensors) - IMPLEMENTED)
+        if unknown:
+            raise ValueError(f"platform {platform.name}: the simulator has no model for sensors {unknown}")
+        self.world, self.rng, self.vision, self.odometry = world, rng, vision, odometry
+        self.names = list(platform.sensors)
+        self.kinds = {name: _kind(platform.sensors[name].type) for name in self.names}
+        n = world.n
+        p = platform
+        beams = p.laser_mount[2] - p.laser_fov / 2 + np.linspace(0.0, p.laser_fov, p.laser_beams)
+        self._beam_cos, self._beam_sin = np.cos(beams), np.sin(beams)
+        self._ir_cos, self._ir_sin = np.cos(p.ir_mounts[:, 2]), np.sin(p.ir_mounts[:, 2])
+        self.robot_id = np.array([int((world.team[:i] == world.team[i]).sum()) for i in range(n)])
+        goals = [world.field.opponent_goal_of, world.field.goal_of]
+        self._goal_xy = np.array([[g(world.team_names[t]).centre for t in world.team] for g in goals])
+        self._odo_start = world.start_pose.copy()
+        self._odo_error = np.zeros((n, 3))
+        self._odo_last = world.pose.copy()
+        self._odo_scale = np.zeros(n)
+        if rng is not None and odometry.scale_error > 0:
+            self._odo_scale = rng.normal(0.0, odometry.scale_error, n)
+
+    def reset_odometry(self, indices=None) -> None:
+        """Odometry starts again at the robots' present poses (after a restart or when joining)."""
+        idx = slice(None) if indices is None else np.asarray(indices)
+        self._odo_start[idx] = self.world.pose[idx]
+        self._odo_last[idx] = self.world.pose[idx]
+        self._odo_error[idx] = 0.0
+
+    def read(self) -> SensorFrame:
+        w = self.world
+        out: dict[str, np.ndarray] = {}
+        out["laser"], out["ir"] = self._ranges()
+        self._vision(out)
+        self._odometry(out)
+        out["bumper"] = w.bumper.copy()
+        out["robot_id"] = self.robot_id
+        return SensorFrame({name: out[name] for name in self.names}, self.kinds)
+
+    def _circles(self) -> np.ndarray:
+        w = self.world
+        robots = w.pose[w.active, :2]
+        return np.concatenate(
+            [
+                w.posts,
+                np.column_stack([robots, np.full(len(robots), w.radius)]),
+                [[w.ball[0], w.ball[1], w.physics.radius]],
+            ]
+        )
+
+    def _ranges(self) -> tuple[np.ndarray, np.ndarray]:
+        w, p = self.world, self.world.platform
+        x, y = w.pose[:, 0:1], w.pose[:, 1:2]
+        c, s = np.cos(w.pose[:, 2:3]), np.sin(w.pose[:, 2:3])
+        circles = self._circles()
+        mx, my = p.laser_mount[0], p.laser_mount[1]
+        laser = cast(
+            x + c * mx - s * my,
+            y + s * mx + c * my,
+            c * self._beam_cos - s * self._beam_sin,
+            s * self._beam_cos + c * self._beam_sin,
+            w.segments,
+            circles,
+            p.laser_max,
+        )
+        m = p.ir_mounts
+        ir = cast(
+            x + c * m[:, 0] - s * m[:, 1],
+            y + s * m[:, 0] + c * m[:, 1],
+            c * self._ir_cos - s * self._ir_sin,
+            s * self._ir_cos + c * self._ir_sin,
+            w.segments,
+            circles,
+            p.ir_range[1],
+        )
+        if self.rng is not None:
+            if p.laser_noise > 0:
+                echo = laser < p.laser_max
+                laser = np.where(echo, laser + self.rng.normal(0.0, p.laser_noise, laser.shape), laser)
+            if p.ir_noise > 0:
+                echo = ir < p.ir_range[1]
+                ir = np.where(echo, ir + self.rng.normal(0.0, p.ir_noise, ir.shape), ir)
+        np.clip(laser, 0.0, p.laser_max, out=laser)
+        np.clip(ir, p.ir_range[0], p.ir_range[1], out=ir)
+        laser[~w.active] = p.laser_max
+        ir[~w.active] = p.ir_range[1]
+        return laser, ir
+
+    def _vision(self, out: dict) -> None:
+        w, v = self.world, self.vision
+        n = w.n
+        x, y, phi = w.pose[:, 0], w.pose[:, 1], w.pose[:, 2]
+        targets = {
+            "ball": (np.full(n, w.ball[0]), np.full(n, w.ball[1])),
+            "goal_opp": (self._goal_xy[0, :, 0], self._goal_xy[0, :, 1]),
+            "goal_own": (self._goal_xy[1, :, 0], self._goal_xy[1, :, 1]),
+        }
+        # The nearest other robot, of either team.
+        dx = x[None, :] - x[:, None]
+        dy = y[None, :] - y[:, None]
+        dist = np.hypot(dx, dy)
+        bearing = wrap(np.arctan2(dy, dx) - phi[:, None])
+        visible = w.active[None, :] & w.active[:, None] & ~np.eye(n, dtype=bool) & (np.abs(bearing) <= v.fov)
+        nearest = np.argmin(np.where(visible, dist, np.inf), axis=1)
+        rows = np.arange(n)
+        targets["robot"] = (x[nearest], y[nearest])
+        if self.rng is not None:
+            angle_noise = self.rng.normal(0.0, v.angle_noise, (n, 4))
+            dist_noise = self.rng.normal(0.0, v.dist_noise, (n, 4))
+            dropped = self.rng.random((n, 4)) < v.dropout
+        for k, name in enumerate(VISION_TARGETS):
+            tx, ty = targets[name]
+            ddx, ddy = tx - x, ty - y
+            d = np.hypot(ddx, ddy)
+            a = wrap(np.arctan2(ddy, ddx) - phi)
+            seen = w.active & (np.abs(a) <= v.fov) & (d <= v.max_dist)
+            if name == "ball":
+                seen &= ~self._ball_hidden()
+            elif name == "robot":
+                seen &= visible[rows, nearest]
+            if self.rng is not None:
+                a = wrap(a + angle_noise[:, k])
+                d = d * (1.0 + dist_noise[:, k])
+                seen &= ~dropped[:, k]
+            out[f"{name}_seen"] = seen
+            out[f"{name}_angle"] = np.where(seen, a, 0.0)
+            out[f"{name}_dist"] = np.where(seen, d, 0.0)
+
+    def _ball_hidden(self) -> np.ndarray:
+        """Robots whose line of sight to the ball passes through another robot's body."""
+        w = self.world
+        p = w.pose[:, :2]
+        e = w.ball[:2] - p  # (N, 2) sight lines
+        length2 = np.maximum((e * e).sum(axis=1), 1e-12)
+        rel = p[None, :, :] - p[:, None, :]  # other robot j seen from i
+        s = np.clip((rel * e[:, None, :]).sum(axis=2) / length2[:, None], 0.0, 1.0)
+        gap = np.hypot(rel[..., 0] - s * e[:, None, 0], rel[..., 1] - s * e[:, None, 1])
+        blocks = (gap < w.radius) & w.active[None, :] & ~np.eye(w.n, dtype=bool)
+        return blocks.any(axis=1)
+
+    def _odometry(self, out: dict) -> None:
+        w, o = self.world, self.odometry
+        pose = w.pose
+        if self.rng is not None:
+            ds = np.hypot(*(pose[:, :2] - self._odo_last[:, :2]).T)
+            dphi = np.abs(wrap(pose[:, 2] - self._odo_last[:, 2]))
+            step = self.rng.standard_normal((w.n, 3))
+            self._odo_error[:, 0:2] += step[:, 0:2] * (o.position_walk * np.sqrt(ds))[:, None]
+            self._odo_error[:, 2] += step[:, 2] * o.heading_walk * np.sqrt(dphi) + o.heading_per_metre * ds
+        self._odo_last = pose.copy()
+        start = self._odo_start
+        c, s = np.cos(start[:, 2]), np.sin(start[:, 2])
+        dx, dy = pose[:, 0] - start[:, 0], pose[:, 1] - start[:, 1]
+        scale = 1.0 + self._odo_scale
+        out["odo_x"] = (c * dx + s * dy) * scale + self._odo_error[:, 0]
+        out["odo_y"] = (-s * dx + c * dy) * scale + self._odo_error[:, 1]
+        out["odo_phi"] = wrap(pose[:, 2] - start[:, 2] + self._odo_error[:, 2])
+
+
+def _kind(type_text: str) -> type:
+    if "[" in type_text:
+        return np.ndarray
+    return {"bool": bool, "int": int, "float": float}[type_text]
+
+
+def read_sensors(world: World, sensors: Sensors | None = None) -> list[dict]:
+    """Per-robot sensor dictionaries of `world` (exact readings unless a noisy `sensors` is given)."""
+    return (sensors or Sensors(world)).read().robots()

@@ -1,0 +1,271 @@
+"""Robots and ball on the field: unicycle kinematics with limits, kicker, ball rolling and bouncing.
+
+All robots are one structure of arrays (pose (N, 3), speed (N, 2) as u, w) so that a step is a
+few numpy operations whatever the team size. The ball moves by swept tests against the
+walls, posts and robots, so it cannot pass through a thin post or a wall at the fixed step.
+"""
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from sim.field import Field
+from sim.geometry import closest_on_segments, segment_normals, sweep_point
+from sim.platform import RobotPlatform
+
+KICK_CONE = math.radians(30.0)  # the kicker hits a ball within +-30 degrees of the heading
+
+
+@dataclass(frozen=True)
+class BallPhysics:
+    radius: float = 0.11
+    rolling_decel: float = 0.4  # m/s^2, carpet
+    wall_restitution: float = 0.6  # outer walls
+    soft_restitution: float = 0.3  # posts, goal walls and nets, robots
+    max_bounces: int = 6  # per step; more only in a corner trap, where the ball then stops
+
+
+def wrap(a):
+    """Angles into [-pi, pi)."""
+    return (a + np.pi) % (2.0 * np.pi) - np.pi
+
+
+class World:
+    """The state of one field: N robots of one platform and a ball, advanced by `step`."""
+
+    def __init__(
+        self,
+        field: Field,
+        platform: RobotPlatform,
+        poses,
+        team: list[int],
+        team_names: list[str],
+        dt: float = 0.02,
+        ball_physics: BallPhysics = BallPhysics(),
+    ):
+        self.field, self.platform, self.dt = field, platform, dt
+        self.physics = ball_physics
+        self.team_names = list(team_names)
+        self.team = np.asarray(team, dtype=np.int64)
+        self.n = len(self.team)
+        self.body = platform.body
+        self.radius = float(platform.body.radius)
+        self.start_pose = np.array(poses, dtype=np.float64).reshape(self.n, 3)
+        self.pose = self.start_pose.copy()
+        self.speed = np.zeros((self.n, 2))
+        self.kick_held = np.zeros(self.n, dtype=bool)
+        self.active = np.ones(self.n, dtype=bool)
+        self.bumper = np.zeros(self.n, dtype=bool)
+        self.touched = np.zeros(self.n, dtype=bool)  # robots that touched the ball in the last step
+        self.ball = np.zeros(4)  # x, y, vx, vy
+        self.time = 0.0
+        self.cycle = 0
+        obstacles = field.obstacles()
+        self.segments = obstacles.segments
+        self.normals = segment_normals(self.segments)
+        self.posts = obstacles.circles
+        n_walls = len(field.walls)
+        self.segment_restitution = np.where(
+            np.arange(len(self.segments)) < n_walls,
+            ball_physics.wall_restitution,
+            ball_physics.soft_restitution,
+        )
+        # Boxes of the static obstacles grown by the ball radius, for a cheap first test.
+        lo = np.minimum(self.segments[:, 0:2], self.segments[:, 2:4])
+        hi = np.maximum(self.segments[:, 0:2], self.segments[:, 2:4])
+        lo = np.concatenate([lo, self.posts[:, :2] - self.posts[:, 2:3]])
+        hi = np.concatenate([hi, self.posts[:, :2] + self.posts[:, 2:3]])
+        self._static_lo = lo - ball_physics.radius
+        self._static_hi = hi + ball_physics.radius
+
+    # ----- placing things -----------------------------------------------------------------------
+
+    def place_ball(self, pos, vel=(0.0, 0.0)) -> None:
+        self.ball[:] = (pos[0], pos[1], vel[0], vel[1])
+
+    def place_robots(self, indices=None) -> None:
+        """Robots back to their start poses, standing still (a restart)."""
+        idx = np.arange(self.n) if indices is None else np.asarray(indices)
+        self.pose[idx] = self.start_pose[idx]
+        self.speed[idx] = 0.0
+
+    # ----- the step -----------------------------------------------------------------------------
+
+    def step(self, command: np.ndarray) -> None:
+        """Advance by one cycle with commands (N, 3): u, w, kick per robot (inactive rows ignored)."""
+        self.touched[:] = False
+        self._drive(command)
+        self._separate_robots()
+        self._kick(command[:, 2] > 0.5)
+        self._move_ball()
+        self.time += self.dt
+        self.cycle += 1
+
+    def _drive(self, command: np.ndarray) -> None:
+        b, dt = self.body, self.dt
+        target_u = np.clip(command[:, 0], -b.max_speed, b.max_speed)
+        target_w = np.clip(command[:, 1], -b.max_turn, b.max_turn)
+        u = self.speed[:, 0] + np.clip(target_u - self.speed[:, 0], -b.max_accel * dt, b.max_accel * dt)
+        w = self.speed[:, 1] + np.clip(
+            target_w - self.speed[:, 1], -b.max_turn_accel * dt, b.max_turn_accel * dt
+        )
+        u[~self.active] = 0.0
+        w[~self.active] = 0.0
+        self.speed[:, 0], self.speed[:, 1] = u, w
+        # Midpoint rule: exact for straight motion, second order on arcs.
+        mid = self.pose[:, 2] + 0.5 * w * dt
+        self.pose[:, 0] += u * dt * np.cos(mid)
+        self.pose[:, 1] += u * dt * np.sin(mid)
+        self.pose[:, 2] = wrap(self.pose[:, 2] + w * dt)
+
+    def _separate_robots(self, iterations: int = 8) -> None:
+        """Push robots out of walls, posts and each other until nothing overlaps."""
+        r = self.radius
+        idx = np.flatnonzero(self.active)
+        self.bumper[:] = False
+        if not len(idx):
+            return
+        p = self.pose[idx, :2]
+        touching = np.zeros(len(idx), dtype=bool)
+        for _ in range(iterations):
+            moved = False
+            cx, cy, d = closest_on_segments(p[:, 0], p[:, 1], self.segments)
+            touching |= (d < r + 1e-3).any(axis=1)
+            pen = r - d
+            if (pen > 0).any():
+                k = np.where(pen > 0, pen / np.maximum(d, 1e-12), 0.0)
+                p[:, 0] += (k * (p[:, 0:1] - cx)).sum(axis=1)
+                p[:, 1] += (k * (p[:, 1:2] - cy)).sum(axis=1)
+                moved = True
+            for circles, share in ((self.posts, 1.0), (None, 0.5)):
+                centres = p if circles is None else circles[:, :2]
+                reach = 2 * r if circles is None else r + circles[:, 2]
+                dx = p[:, None, 0] - centres[None, :, 0]
+                dy = p[:, None, 1] - centres[None, :, 1]
+                d = np.hypot(dx, dy)
+                if circles is None:
+                    np.fill_diagonal(d, np.inf)
+                touching |= (d < reach + 1e-3).any(axis=1)
+                pen = reach - d
+                if (pen > 0).any():
+                    k = np.where(pen > 0, share * pen / np.maximum(d, 1e-12), 0.0)
+                    p[:, 0] += (k * dx).sum(axis=1)
+                    p[:, 1] += (k * dy).sum(axis=1)
+                    moved = True
+            if not moved:
+                break
+        self.pose[idx, :2] = p
+        self.bumper[idx] = touching
+
+    def _kick(self, pressed: np.ndarray) -> None:
+        rising = pressed & ~self.kick_held & self.active
+        self.kick_held = pressed.copy()
+        if not rising.any():
+            return
+        b = self.body
+        dx, dy = self.ball[0] - self.pose[:, 0], self.ball[1] - self.pose[:, 1]
+        gap = np.hypot(dx, dy) - self.radius - self.physics.radius
+        bearing = np.abs(wrap(np.arctan2(dy, dx) - self.pose[:, 2]))
+        can = rising & (gap <= b.kick_reach) & (bearing <= KICK_CONE)
+        if can.any():
+            i = int(np.flatnonzero(can)[np.argmin(gap[can])])
+            phi = self.pose[i, 2]
+            self.ball[2:] = (b.kick_speed * math.cos(phi), b.kick_speed * math.sin(phi))
+            self.touched[i] = True
+
+    def _robot_velocity(self, i: int) -> np.ndarray:
+        u, phi = self.speed[i, 0], self.pose[i, 2]
+        return np.array([u * math.cos(phi), u * math.sin(phi)])
+
+    def _move_ball(self) -> None:
+        ph, dt = self.physics, self.dt
+        rb = ph.radius
+        pos, vel = self.ball[:2].copy(), self.ball[2:].copy()
+        idx = np.flatnonzero(self.active)
+        robots = self.pose[idx, :2]
+        reach = self.radius + rb
+        # Robots that moved into the ball push it out in front of them.
+        d = np.hypot(robots[:, 0] - pos[0], robots[:, 1] - pos[1])
+        for j in np.flatnonzero(d < reach):
+            i = idx[j]
+            n = (
+                (pos - robots[j]) / d[j]
+                if d[j] > 1e-12
+                else np.array([math.cos(self.pose[i, 2]), math.sin(self.pose[i, 2])])
+            )
+            pos = robots[j] + n * reach
+            vel = _bounce(vel, n, self._robot_velocity(i), ph.soft_restitution)
+            self.touched[i] = True
+        pos = self._out_of_walls(pos, rb)
+        # Rolling friction.
+        speed = math.hypot(vel[0], vel[1])
+        if speed > 0.0:
+            vel *= max(speed - ph.rolling_decel * dt, 0.0) / speed
+        # Swept motion with bounces.
+        left = 1.0
+        for _ in range(ph.max_bounces):
+            move = vel * dt * left
+            if not move.any():
+                break
+            end = pos + move
+            lo, hi = np.minimum(pos, end) - 1e-9, np.maximum(pos, end) + 1e-9
+            near = ((self._static_lo <= hi) & (self._static_hi >= lo)).all(axis=1)
+            ns = len(self.segments)
+            seg_idx = np.flatnonzero(near[:ns])
+            post_idx = np.flatnonzero(near[ns:])
+            dist = _point_segment_distance(robots, pos, end)
+            rob_idx = np.flatnonzero(dist < reach + 1e-9)
+            if not (len(seg_idx) or len(post_idx) or len(rob_idx)):
+                pos = end
+                break
+            circles = np.concatenate(
+                [self.posts[post_idx], np.column_stack([robots[rob_idx], np.full(len(rob_idx), self.radius)])]
+            )
+            hit = sweep_point(pos, move, self.segments[seg_idx], self.normals[seg_idx], circles, rb)
+            if hit is None:
+                pos = end
+                break
+            t, n, which = hit
+            pos = pos + move * t + n * 1e-9
+            if which < 0:
+                vel = _bounce(vel, n, np.zeros(2), self.segment_restitution[seg_idx[-1 - which]])
+            elif which < len(post_idx):
+                vel = _bounce(vel, n, np.zeros(2), ph.soft_restitution)
+            else:
+                i = idx[rob_idx[which - len(post_idx)]]
+                vel = _bounce(vel, n, self._robot_velocity(i), ph.soft_restitution)
+                self.touched[i] = True
+            left *= 1.0 - t
+        else:
+            vel[:] = 0.0  # trapped: too many bounces in one step
+        self.ball[:2], self.ball[2:] = pos, vel
+
+    def _out_of_walls(self, pos: np.ndarray, rb: float) -> np.ndarray:
+        """A ball pushed into a wall or post by a robot is put back on the field side."""
+        cx, cy, d = closest_on_segments(pos[0:1], pos[1:2], self.segments)
+        for k in np.flatnonzero(d[0] < rb):
+            if d[0, k] > 1e-12:
+                pos = np.array([cx[0, k], cy[0, k]]) + (pos - (cx[0, k], cy[0, k])) / d[0, k] * rb
+        for x, y, r in self.posts:
+            dd = math.hypot(pos[0] - x, pos[1] - y)
+            if 1e-12 < dd < r + rb:
+                pos = np.array([x, y]) + (pos - (x, y)) / dd * (r + rb)
+        return pos
+
+
+def _bounce(vel: np.ndarray, n: np.ndarray, surface: np.ndarray, restitution: float) -> np.ndarray:
+    """Velocity after hitting a surface with normal n moving at `surface` velocity (no friction)."""
+    rel = vel - surface
+    vn = float(rel @ n)
+    if vn >= 0.0:
+        return vel
+    return vel - (1.0 + restitution) * vn * n
+
+
+def _point_segment_distance(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    e = b - a
+    length2 = float(e @ e)
+    w = points - a
+    s = np.clip((w @ e) / length2, 0.0, 1.0) if length2 > 0 else np.zeros(len(points))
+    return np.hypot(w[:, 0] - s * e[0], w[:, 1] - s * e[1])
