@@ -119,7 +119,7 @@ class World:
         self.pose[:, 1] += u * dt * np.sin(mid)
         self.pose[:, 2] = wrap(self.pose[:, 2] + w * dt)
 
-    def _separate_robots(self, iterations: int = 8) -> None:
+    def _separate_robots(self, iterations: int = 40) -> None:
         """Push robots out of walls, posts and each other until nothing overlaps."""
         r = self.radius
         idx = np.flatnonzero(self.active)
@@ -133,8 +133,8 @@ class World:
             cx, cy, d = closest_on_segments(p[:, 0], p[:, 1], self.segments)
             touching |= (d < r + 1e-3).any(axis=1)
             pen = r - d
-            if (pen > 0).any():
-                k = np.where(pen > 0, pen / np.maximum(d, 1e-12), 0.0)
+            if (pen > 1e-12).any():
+                k = np.maximum(pen, 0.0) / np.maximum(d, 1e-12)
                 p[:, 0] += (k * (p[:, 0:1] - cx)).sum(axis=1)
                 p[:, 1] += (k * (p[:, 1:2] - cy)).sum(axis=1)
                 moved = True
@@ -148,8 +148,8 @@ class World:
                     np.fill_diagonal(d, np.inf)
                 touching |= (d < reach + 1e-3).any(axis=1)
                 pen = reach - d
-                if (pen > 0).any():
-                    k = np.where(pen > 0, share * pen / np.maximum(d, 1e-12), 0.0)
+                if (pen > 1e-12).any():
+                    k = share * np.maximum(pen, 0.0) / np.maximum(d, 1e-12)
                     p[:, 0] += (k * dx).sum(axis=1)
                     p[:, 1] += (k * dy).sum(axis=1)
                     moved = True

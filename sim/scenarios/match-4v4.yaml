@@ -9,7 +9,7 @@ teams:
     model: examples/goalkeeper.yaml
     controller: python
     robots:
-      - pose: [-4.2, 0.0, 1.5707963267948966]
+      - pose: [-4.05, 0.0, -1.5707963267948966]
       - {pose: [-2.5, 1.2, 0.0], model: examples/field_player.yaml}
       - {pose: [-2.5, -1.2, 0.0], model: examples/field_player.yaml}
       - {pose: [-1.0, 0.0, 0.0], model: examples/field_player.yaml}
@@ -17,7 +17,7 @@ teams:
     model: examples/goalkeeper.yaml
     controller: python
     robots:
-      - pose: [4.2, 0.0, -1.5707963267948966]
+      - pose: [4.05, 0.0, 1.5707963267948966]
       - {pose: [2.5, -1.2, 3.141592653589793], model: examples/field_player.yaml}
       - {pose: [2.5, 1.2, 3.141592653589793], model: examples/field_player.yaml}
       - {pose: [1.0, 0.0, 3.141592653589793], model: examples/field_player.yaml}

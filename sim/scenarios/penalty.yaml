@@ -1,6 +1,7 @@
 # The paper's goal keeper (section 6) against a standard shot suite at the blue goal.
-# The keeper starts 0.3 m in front of the goal line (0.9 m from the back wall, so that its
-# right-hand infrared pair 6/7 reads the back wall at about 0.67 m) heading along the line, +y.
+# The keeper starts 0.45 m in front of the goal line, 1.05 m from the back wall (the Y_REF of
+# examples/goalkeeper.yaml: its right-hand infrared pair 6/7 reads the back wall at about 0.82 m),
+# heading along the line toward -y, so that its right side (infrared 6 and 7) faces the goal.
 # Shots start 2, 3.5 and 5 m from the goal centre, 20 degrees left and right of the axis, at
 # 2 to 5 m/s, aimed at five points across the mouth; all 30 are on target.
 field: msl-2000
@@ -12,7 +13,7 @@ teams:
     model: examples/goalkeeper.yaml
     controller: python
     robots:
-      - pose: [-4.2, 0.0, 1.5707963267948966]
+      - pose: [-4.05, 0.0, -1.5707963267948966]
 ball: {pos: [0.0, 0.0], vel: [0.0, 0.0]}
 comm: {latency: 0.0, loss: 0.0}
 noise: true
