@@ -9,8 +9,10 @@ from __future__ import annotations
 import logging
 
 from fastapi import FastAPI, Request, status
+from fastapi.exception_handlers import http_exception_handler
 from fastapi.responses import JSONResponse
 from sqlalchemy.exc import DataError, IntegrityError
+from starlette.exceptions import HTTPException
 
 from backend.checking import CheckerUnavailable
 from backend.documents import DocumentError
@@ -39,8 +41,21 @@ async def _data_error(_request: Request, exc: DataError) -> JSONResponse:
     return JSONResponse({"detail": "a value cannot be stored (out of range or invalid)"}, status_code=422)
 
 
+async def _overflow_error(_request: Request, _exc: OverflowError) -> JSONResponse:
+    # SQLite integers are 64-bit; a larger id in a path or body cannot name anything.
+    return JSONResponse({"detail": "a number is out of range"}, status_code=422)
+
+
 async def _recursion_error(_request: Request, _exc: RecursionError) -> JSONResponse:
     return field_error(["body"], "nested too deeply")
+
+
+async def _http_exception(request: Request, exc: HTTPException):
+    # FastAPI answers 400 "error parsing the body" for any parser failure; JSON nested deeper than
+    # Python's recursion limit deserves the same answer as a document over the depth limit.
+    if exc.status_code == 400 and isinstance(exc.__cause__, RecursionError):
+        return field_error(["body"], "nested too deeply")
+    return await http_exception_handler(request, exc)
 
 
 async def _checker_unavailable(_request: Request, exc: CheckerUnavailable) -> JSONResponse:
@@ -52,4 +67,6 @@ def install(app: FastAPI) -> None:
     app.add_exception_handler(IntegrityError, _integrity_error)
     app.add_exception_handler(DataError, _data_error)
     app.add_exception_handler(RecursionError, _recursion_error)
+    app.add_exception_handler(OverflowError, _overflow_error)
+    app.add_exception_handler(HTTPException, _http_exception)
     app.add_exception_handler(CheckerUnavailable, _checker_unavailable)
