@@ -82,7 +82,7 @@ def read_trace(path: str | Path) -> dict:
     """The arrays of a trace file, with `meta` decoded from JSON."""
     with np.load(path, allow_pickle=False) as data:
         trace = {name: data[name] for name in data.files}
-    trace["meta"] = json.loads(str(trace["meta"]))
+    trace["meta"] = json.loads(trace["meta"].item())
     return trace
 
 

@@ -38,3 +38,20 @@ def run(world, command, steps):
 
 
 HALF_PI = math.pi / 2
+
+
+def make_scenario(teams, **entries):
+    """A checked Scenario and its field from plain data (as a file would give them)."""
+    from sim.document import validate
+    from sim.scenario import Scenario
+
+    document = {"field": "msl-2000", "seconds": 2.0, "noise": False, "teams": teams, **entries}
+    scenario = validate(Scenario, document, "<test>")
+    from sim.field import load_field
+
+    return scenario, load_field(scenario.field)
+
+
+def team(name, poses, model="examples/goalkeeper.yaml", **entries):
+    robots = [p if isinstance(p, dict) else {"pose": p} for p in poses]
+    return {"name": name, "model": model, "robots": robots, **entries}
