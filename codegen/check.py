@@ -10,6 +10,7 @@ from __future__ import annotations
 import hashlib
 import json
 from collections import OrderedDict
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -37,12 +38,21 @@ def content_hash(document: Any) -> str:
 class CheckResult:
     diagnostics: list[Diagnostic]
     schedule: list[ir.ScheduleEntry] = field(default_factory=list)
-    program: ir.Program | None = None
     document: ModelDocument | None = None
+    # The IR is built on first use: live validation needs only the diagnostics and the schedule.
+    build: Callable[[], ir.Program] | None = field(default=None, repr=False)
+    _program: ir.Program | None = field(default=None, repr=False)
 
     @property
     def ok(self) -> bool:
         return not has_errors(self.diagnostics)
+
+    @property
+    def program(self) -> ir.Program | None:
+        """The IR of a model without errors, else None."""
+        if self._program is None and self.build is not None and self.ok:
+            self._program = self.build()
+        return self._program
 
     def to_json(self) -> dict:
         """The contract of `dd-designer check --json` and `POST /api/validate`."""
@@ -71,24 +81,77 @@ class _LRU(OrderedDict):
 class Checker:
     def __init__(self, cache_size: int = 20000):
         self._elaborations = _LRU(cache_size)
+        self._last: _Run | None = None
+        self._locals: dict[int, tuple] = {}
+        self._last_graph: tuple[Graph, tuple] | None = None
 
     def check(self, data: Any, *, source: str = "model", base_dir: Path | None = None) -> CheckResult:
         """Checks a model document (plain data as read from YAML/JSON); never raises for bad input."""
         try:
             document = validate(ModelDocument, data, source)
         except LoadError as exc:
+            self._last = None
             return CheckResult(exc.diagnostics)
-        return self.check_model(document, base_dir=base_dir, revision=content_hash(data))
+        return self.check_model(document, base_dir=base_dir, revision=lambda: content_hash(data))
 
     def check_model(
-        self, document: ModelDocument, *, base_dir: Path | None = None, revision: str = ""
+        self,
+        document: ModelDocument,
+        *,
+        base_dir: Path | None = None,
+        revision: Callable[[], str] | None = None,
+        symbols_from: _Run | None = None,
     ) -> CheckResult:
         run = _Run(self, document, base_dir)
-        run.execute()
-        result = CheckResult(run.diagnostics, run.schedule, None, document)
-        if result.ok:
-            result.program = run.program(revision or content_hash(document.model_dump(by_alias=True)))
-        return result
+        run.execute(symbols_from)
+        self._last = run
+
+        def build() -> ir.Program:
+            rev = revision() if revision else content_hash(document.model_dump(by_alias=True, mode="json"))
+            return run.program(rev)
+
+        return CheckResult(run.diagnostics, run.schedule, document, build)
+
+    def edit_code(self, processor: str, code: str) -> CheckResult | None:
+        """Re-checks the last document with one processor's code replaced: the editor's keystroke path.
+
+        Only that processor is parsed and elaborated again; the symbol table is reused. None when
+        there is no last document or no such processor (then send the whole draft).
+        """
+        last = self._last
+        if last is None or not isinstance(code, str):
+            return None
+        doc = last.doc
+        index = next((i for i, p in enumerate(doc.processors) if p.name == processor), None)
+        if index is None:
+            return None
+        processors = list(doc.processors)
+        processors[index] = processors[index].model_copy(update={"code": code})
+        document = doc.model_copy(update={"processors": processors})
+        return self.check_model(document, base_dir=last.base_dir, symbols_from=last)
+
+    def schedule(self, graph: Graph) -> tuple[list[ir.ScheduleEntry], list[Diagnostic]]:
+        """The schedule of a graph; an edit that leaves the graph as it was reuses the last one."""
+        if self._last_graph is not None and self._last_graph[0] == graph:
+            return self._last_graph[1]
+        out = build_schedule(graph)
+        self._last_graph = (graph, out)
+        return out
+
+    def local_diagnostics(self, p: ProcessorDecl, env_key: str, elab: Elaboration, make) -> list[Diagnostic]:
+        """One processor's own diagnostics, kept while the same declaration is checked again."""
+        entry = self._locals.get(id(p))
+        if entry is not None and entry[0] is p and entry[1] == env_key and entry[2] is elab:
+            return entry[3]
+        if len(self._locals) > 50000:
+            self._locals.clear()
+        diagnostics = make()
+        self._locals[id(p)] = (p, env_key, elab, diagnostics)
+        return diagnostics
+
+    @property
+    def last_document(self) -> ModelDocument | None:
+        return self._last.doc if self._last is not None else None
 
     def elaboration(self, code: str, env: Environment, env_key: str, processor: str) -> Elaboration:
         def make() -> Elaboration:
@@ -138,6 +201,10 @@ class _Run:
         self.writer: dict[str, str] = {}
         self.behaviors: dict[str, dict[ProcessorKind, ProcessorDecl]] = {}
         self.integrated: set[str] = set()
+        self.public: frozenset[str] = frozenset(s.name for s in document.states if s.public)
+        self.symbol_problems: list[Diagnostic] | None = None
+        self.env: Environment | None = None
+        self.env_key = ""
 
     def error(self, code: str, message: str, **where) -> None:
         self.diagnostics.append(error(code, message, **where))
@@ -145,13 +212,30 @@ class _Run:
     def warn(self, code: str, message: str, **where) -> None:
         self.diagnostics.append(warning(code, message, **where))
 
-    def execute(self) -> None:
-        self.platform, problems = resolve_platform(self.doc.platform, self.base_dir)
-        self.diagnostics += problems
-        if self.platform is None:
-            return
-        self.symbols()
-        env, env_key = self.environment()
+    def execute(self, symbols_from: _Run | None = None) -> None:
+        if (
+            symbols_from is not None
+            and symbols_from.platform is not None
+            and symbols_from.symbol_problems is not None
+        ):
+            # Same states, parameters and platform: only code changed since that run.
+            self.platform = symbols_from.platform
+            self.states = symbols_from.states
+            self.public = symbols_from.public
+            self.symbol_problems = symbols_from.symbol_problems
+            self.env, self.env_key = symbols_from.env, symbols_from.env_key
+        else:
+            self.platform, problems = resolve_platform(self.doc.platform, self.base_dir)
+            self.diagnostics += problems
+            if self.platform is None:
+                return
+            before = len(self.diagnostics)
+            self.symbols()
+            self.symbol_problems = self.diagnostics[before:]
+            self.env, self.env_key = self.environment()
+            self.diagnostics = self.diagnostics[:before]
+        self.diagnostics += self.symbol_problems
+        env, env_key = self.env, self.env_key
         for p in self._unique_processors():
             self.processor(p, env, env_key)
         self.graph()
@@ -218,7 +302,7 @@ class _Run:
             f.name: (tuple(parse_type(t) for t in f.params), parse_type(f.returns))
             for f in self.platform.functions
         }
-        public = frozenset(s.name for s in self.doc.states if s.public)
+        public = self.public
         env = Environment(self.states, params, functions, public, self.doc.team_size)
         key = hashlib.sha1(
             repr(
@@ -255,6 +339,45 @@ class _Run:
 
     def processor(self, p: ProcessorDecl, env: Environment, env_key: str) -> None:
         rule = ARCHITECTURE[p.kind]
+        if rule.behavior and p.behavior is not None:
+            slot = self.behaviors.setdefault(p.behavior, {})
+            if p.kind in slot:
+                self.error(
+                    "E060",
+                    f"behavior {p.behavior!r} has two {rule.title} processors: "
+                    f"{slot[p.kind].name} and {p.name}",
+                    processor=p.name,
+                )
+            else:
+                slot[p.kind] = p
+        for name in p.writes:
+            if name in self.writer and self.writer[name] != p.name:
+                self.error(
+                    "E050",
+                    f"state {name!r} has two writers: {self.writer[name]} and {p.name}",
+                    processor=p.name,
+                    state=name,
+                )
+            elif name in self.states:
+                self.writer[name] = p.name
+        elab = self.checker.elaboration(p.code, env, env_key, p.name)
+        self.elaborations[p.name] = elab
+        if not _unparsed(elab):
+            self.integrated |= set(elab.derivatives)
+        self.diagnostics += self.checker.local_diagnostics(
+            p, env_key, elab, lambda: self._local(p, rule, elab)
+        )
+
+    def _local(self, p: ProcessorDecl, rule, elab: Elaboration) -> list[Diagnostic]:
+        """The diagnostics of one processor on its own: its kind, its lists, its code against its lists."""
+        outer, self.diagnostics = self.diagnostics, []
+        try:
+            self._local_checks(p, rule, elab)
+            return self.diagnostics
+        finally:
+            self.diagnostics = outer
+
+    def _local_checks(self, p: ProcessorDecl, rule, elab: Elaboration) -> None:
         where = {"processor": p.name}
         if rule.levelled and (p.level is None or p.level < 1):
             self.error("E030", f"{rule.title} {p.name!r} needs a level >= 1", **where)
@@ -268,29 +391,13 @@ class _Run:
             )
         if p.kind is ProcessorKind.SENSOR_FILTER and p.behavior is not None:
             self.error("E033", f"sensor filter {p.name!r} belongs to no behavior", **where)
-        if rule.behavior and p.behavior is not None:
-            slot = self.behaviors.setdefault(p.behavior, {})
-            if p.kind in slot:
-                self.error(
-                    "E060",
-                    f"behavior {p.behavior!r} has two {rule.title} processors: "
-                    f"{slot[p.kind].name} and {p.name}",
-                    **where,
-                )
-            else:
-                slot[p.kind] = p
-
         for name in p.writes:
             self._declared_write(p, name, rule)
         for name in p.reads:
             self._declared_read(p, name)
-
-        elab = self.checker.elaboration(p.code, env, env_key, p.name)
-        self.elaborations[p.name] = elab
         self.diagnostics += elab.diagnostics
-        if any(d.severity is Severity.ERROR and d.code in ("E100", "E101", "E102") for d in elab.diagnostics):
+        if _unparsed(elab):
             return  # the code did not parse: comparing it with the graph would only repeat that
-        self.integrated |= set(elab.derivatives)
         declared_reads, declared_writes = set(p.reads), set(p.writes)
         for name, (line, column) in elab.reads.items():
             if name not in declared_reads and name not in declared_writes:
@@ -346,10 +453,6 @@ class _Run:
         elif cls not in rule.writes:
             allowed = " or ".join(str(c) for c in sorted(rule.writes))
             self.error("E042", f"a {rule.title} writes {allowed} states, {name!r} is {cls}", **where)
-        if name in self.writer and self.writer[name] != p.name:
-            self.error("E050", f"state {name!r} has two writers: {self.writer[name]} and {p.name}", **where)
-        else:
-            self.writer[name] = p.name
 
     def _declared_read(self, p: ProcessorDecl, name: str) -> None:
         base = name.removeprefix("mates.")
@@ -360,7 +463,7 @@ class _Run:
                 processor=p.name,
                 state=base,
             )
-        elif name.startswith("mates.") and not any(s.name == base and s.public for s in self.doc.states):
+        elif name.startswith("mates.") and base not in self.public:
             self.error(
                 "E140", f"`reads` names {name!r}, but {base!r} is not public", processor=p.name, state=base
             )
@@ -371,7 +474,7 @@ class _Run:
         where = {"processor": p.name, "state": name, "line": line, "column": column}
         if access is Access.FORBIDDEN:
             self.error("E043", f"a {rule.title} may not read the {cls} {name!r}", **where)
-        elif access is Access.WARN and self.writer.get(name) != p.name:
+        elif access is Access.WARN and name not in p.writes:
             self.warn("W044", f"{p.name} reads the {cls} {name!r}: {rule.read_notes[cls]}", **where)
 
     # --- the graph ---------------------------------------------------------------------------
@@ -432,7 +535,8 @@ class _Run:
                 r for r in p.reads if not r.startswith("mates.")
             }
             nodes[p.name] = Node(p.name, p.kind, p.effective_level, frozenset(reads))
-        self.schedule, problems = build_schedule(Graph(nodes, dict(self.writer), frozenset(self.integrated)))
+        graph = Graph(nodes, dict(self.writer), frozenset(self.integrated))
+        self.schedule, problems = self.checker.schedule(graph)
         self.diagnostics += problems
 
     # --- the IR ------------------------------------------------------------------------------
@@ -540,6 +644,10 @@ class _Run:
             tuple(self.schedule),
             doc.doc,
         )
+
+
+def _unparsed(elab: Elaboration) -> bool:
+    return any(d.code in ("E100", "E101", "E102") for d in elab.diagnostics)
 
 
 def _value_type(v) -> Type:

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import re
 from enum import StrEnum
+from functools import cached_property
 from typing import Annotated, Any, Literal
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, field_validator, model_validator
@@ -81,11 +82,11 @@ class StateDecl(_Strict):
     public: bool = Field(default=False, description="shared with team mates over the blackboard")
     doc: str | None = Field(default=None, max_length=2000)
 
-    @property
+    @cached_property
     def state_class(self) -> StateClass:
         return StateClass(self.class_)
 
-    @property
+    @cached_property
     def value_type(self) -> Type:
         return parse_type(self.type)
 

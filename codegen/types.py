@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from functools import lru_cache
 
 BASES = ("float", "int", "bool")
 MAX_ARRAY_ELEMENTS = 65536
@@ -51,6 +52,7 @@ INT = Type("int")
 BOOL = Type("bool")
 
 
+@lru_cache(maxsize=4096)
 def parse_type(text: str) -> Type:
     """`"float[3][3]"` -> Type("float", (3, 3)); raises ValueError naming what is wrong."""
     m = _TYPE.match(text) if isinstance(text, str) else None
