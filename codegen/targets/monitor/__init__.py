@@ -1,0 +1,86 @@
+"""The monitor target (paper 3.4): `monitor.json`, the key to the flat trace vector of a program.
+
+The monitoring dashboard, the simulator's trace files and external tools decode a trace with it:
+every traceable state (and every static of a finite state machine, as "processor.name") with its
+class, type, unit, range, owning processor and its offset and size in the vector of doubles.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+from jinja2 import Environment, PackageLoader, StrictUndefined
+
+from codegen.ir import Program
+from codegen.targets import GeneratedFile
+
+__all__ = ["FORMAT", "FORMAT_VERSION", "describe", "render"]
+
+FORMAT = "dd-designer.monitor"
+FORMAT_VERSION = 1
+
+_env = Environment(
+    loader=PackageLoader("codegen.targets.monitor", "templates"),
+    undefined=StrictUndefined,
+    keep_trailing_newline=True,
+    autoescape=False,
+)
+_env.filters["json"] = lambda value: json.dumps(value, allow_nan=False)
+_env.filters["json_rows"] = lambda rows: (
+    "[\n" + ",\n".join("    " + json.dumps(r, allow_nan=False) for r in rows) + "\n  ]" if rows else "[]"
+)
+
+
+def _number(x: float | int | bool) -> float | int | bool | str:
+    """JSON has no infinities: they (and NaN) are written as the strings "inf", "-inf", "nan"."""
+    if isinstance(x, float) and not math.isfinite(x):
+        return "nan" if math.isnan(x) else ("inf" if x > 0 else "-inf")
+    return x
+
+
+def describe(program: Program) -> list[dict]:
+    """One entry per trace slot, in trace order: what a decoder needs to know about it."""
+    states = {s.name: s for s in program.states}
+    statics = {st.qualified: st for st in program.statics}
+    entries = []
+    for slot in program.trace_layout():
+        s = states.get(slot.name)
+        entry = {
+            "name": slot.name,
+            "class": slot.cls,
+            "type": str(slot.type),
+            "base": slot.type.base,
+            "dims": list(slot.type.dims),
+            "unit": s.unit if s else None,
+            "range": [_number(x) for x in s.range] if s and s.range else None,
+            "processor": slot.processor,
+            "offset": slot.offset,
+            "size": slot.type.size,
+            "public": bool(s and s.public),
+            "doc": s.doc if s else None,
+        }
+        if s is None and slot.name in statics:
+            entry["integrated"] = statics[slot.name].integrated
+        elif s is not None:
+            entry["integrated"] = s.integrated
+        entries.append(entry)
+    return entries
+
+
+def render(program: Program) -> list[GeneratedFile]:
+    slots = describe(program)
+    context = {
+        "format": FORMAT,
+        "format_version": FORMAT_VERSION,
+        "model": program.name,
+        "revision": program.revision,
+        "cycle": program.cycle,
+        "team_size": program.team_size,
+        "length": sum(e["size"] for e in slots),
+        "states": slots,
+        "parameters": [
+            {"name": p.name, "type": str(p.type), "value": _number(p.value)} for p in program.parameters
+        ],
+    }
+    return [GeneratedFile("monitor.json", _env.get_template("monitor.json.j2").render(context))]

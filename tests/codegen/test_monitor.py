@@ -1,0 +1,128 @@
+"""The monitor target: monitor.json describes the trace vector exactly as Program.trace_layout() lays it out."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import yaml
+
+from codegen.check import check_document
+from codegen.targets.monitor import FORMAT, FORMAT_VERSION, render
+
+REPO = Path(__file__).resolve().parents[2]
+
+ARRAYS = """
+dd: 1
+name: arrays
+platform: gmd-robot
+cycle: 0.05
+parameters: {FAR: .inf, K: 2}
+states:
+  - {name: grid, class: sensor_var, type: "float[3][3]", unit: m, range: [0.0, .inf], doc: "a <b>grid</b>"}
+  - {name: n_near, class: sensor_var, type: int, public: true}
+processors:
+  - name: scan
+    kind: sensor_filter
+    reads: [ir]
+    writes: [grid, n_near]
+    code: |
+      static float[2] last;
+      static int seen = 0;
+      for (int i = 0; i < 3; i += 1) {
+        for (int j = 0; j < 3; j += 1) { grid[i][j] = ir[i] * j; }
+      }
+      last[0] = ir[0];
+      seen += 1;
+      n_near = seen + K;
+"""
+
+
+def program_of(doc: dict):
+    result = check_document(doc, base_dir=REPO / "examples")
+    assert result.ok, [str(d) for d in result.diagnostics]
+    return result.program
+
+
+def goalkeeper():
+    return program_of(yaml.safe_load((REPO / "examples" / "goalkeeper.yaml").read_text()))
+
+
+def monitor_of(program) -> dict:
+    files = render(program)
+    assert [f.path for f in files] == ["monitor.json"]
+    return json.loads(files[0].content)
+
+
+def test_offsets_are_contiguous_and_match_the_trace_layout():
+    for program in (goalkeeper(), program_of(yaml.safe_load(ARRAYS))):
+        monitor = monitor_of(program)
+        slots = program.trace_layout()
+        states = monitor["states"]
+        assert [s["name"] for s in states] == [t.name for t in slots]
+        assert [s["class"] for s in states] == [t.cls for t in slots]
+        assert [s["offset"] for s in states] == [t.offset for t in slots]
+        assert [s["processor"] for s in states] == [t.processor for t in slots]
+        offset = 0
+        for s in states:
+            assert s["offset"] == offset, s["name"]
+            assert s["size"] >= 1
+            offset += s["size"]
+        assert monitor["length"] == offset
+
+
+def test_every_traceable_state_is_described():
+    program = goalkeeper()
+    monitor = monitor_of(program)
+    by_name = {s["name"]: s for s in monitor["states"]}
+    assert set(by_name) == {s.name for s in program.states} | {"goalie.mode"}
+    assert by_name["phi"] == {
+        "name": "phi",
+        "class": "sensor_var",
+        "type": "float",
+        "base": "float",
+        "dims": [],
+        "unit": "rad",
+        "range": None,
+        "processor": "goal_line",
+        "offset": by_name["phi"]["offset"],
+        "size": 1,
+        "public": False,
+        "doc": "heading against the goal line (counter-clockwise positive)",
+        "integrated": False,
+    }
+    assert by_name["ir"]["size"] == 8 and by_name["ir"]["range"] == [0.04, 1.2]
+    assert by_name["ir"]["class"] == "sensor" and by_name["ir"]["processor"] is None
+    assert by_name["u"]["class"] == "actuator" and by_name["u"]["processor"] == "superposition"
+    assert by_name["a_keep"]["public"] and by_name["a_keep"]["integrated"]
+    mode = by_name["goalie.mode"]
+    assert (mode["class"], mode["type"], mode["processor"]) == ("local", "int", "goalie")
+
+
+def test_header_names_model_revision_cycle_and_format():
+    program = goalkeeper()
+    monitor = monitor_of(program)
+    assert monitor["format"] == FORMAT == "dd-designer.monitor"
+    assert monitor["format_version"] == FORMAT_VERSION == 1
+    assert (monitor["model"], monitor["revision"], monitor["cycle"]) == ("goalkeeper", program.revision, 0.02)
+    assert {p["name"]: p["value"] for p in monitor["parameters"]}["GAMMA"] == 0.1
+
+
+def test_arrays_statics_and_infinities():
+    program = program_of(yaml.safe_load(ARRAYS))
+    text = render(program)[0].content
+    monitor = json.loads(text)  # strict JSON: no Infinity literal
+    assert "Infinity" not in text
+    by_name = {s["name"]: s for s in monitor["states"]}
+    grid = by_name["grid"]
+    assert (grid["type"], grid["dims"], grid["size"], grid["range"]) == (
+        "float[3][3]",
+        [3, 3],
+        9,
+        [0.0, "inf"],
+    )
+    assert grid["doc"] == "a <b>grid</b>"
+    assert by_name["scan.last"]["size"] == 2 and by_name["scan.last"]["class"] == "local"
+    assert by_name["scan.seen"]["type"] == "int"
+    assert {p["name"]: p["value"] for p in monitor["parameters"]} == {"FAR": "inf", "K": 2}
+    assert monitor["cycle"] == 0.05
