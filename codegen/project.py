@@ -65,7 +65,7 @@ def expand(targets: list[str]) -> list[str]:
 
 def header_lines(program: Program) -> list[str]:
     return [
-        f"{MARK} {__version__} from model {program.name}. Do not edit: change the model and regenerate.",
+        f"{MARK} {__version__}: do not edit, change the model and regenerate.",
         f"model: {program.name}",
         f"revision: {program.revision}",
         f"generator: dd-designer {__version__}",
@@ -85,7 +85,12 @@ def with_header(program: Program, file: GeneratedFile) -> str:
         if not isinstance(data, dict):
             return text
         generated = {"by": f"dd-designer {__version__}", "model": program.name, "revision": program.revision}
-        return json.dumps({"generated": generated, **data}, indent=2, ensure_ascii=False) + "\n"
+        # Inserted as text, so that the target's own layout of the rest stays as it is.
+        start = text.index("{") + 1
+        member = f'\n  "generated": {json.dumps(generated)}' + ("," if data else "\n")
+        out = text[:start] + member + text[start:]
+        assert json.loads(out) == {"generated": generated, **data}
+        return out
     if suffix in _LINE_COMMENT or name.name == "CMakeLists.txt":
         mark = _LINE_COMMENT.get(suffix, "#")
         head = "".join(f"{mark} {line}\n" for line in lines)
