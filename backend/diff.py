@@ -108,17 +108,17 @@ def diff_documents(old: Any, new: Any) -> dict[str, Any]:
         "removed": {k: old_par[k] for k in removed},
         "changed": [{"field": k, "old": old_par[k], "new": new_par[k]} for k in common],
     }
-    if old.get("parameters") != new.get("parameters") and not (added or removed or common):
-        # Not mappings (or one is missing): report the field as a whole.
-        parameters["changed"].append(
-            {"field": "", "old": old.get("parameters"), "new": new.get("parameters")}
-        )
 
     other = _field_changes(
         {k: v for k, v in old.items() if k not in SECTIONS},
         {k: v for k, v in new.items() if k not in SECTIONS},
         skip=(),
     )
+    for key, section in (("processors", processors), ("states", states), ("parameters", parameters)):
+        differs = old.get(key) != new.get(key) or (key in old) != (key in new)
+        if differs and not any(section.values()):
+            # A change the section cannot show (not a list/mapping, null against missing): as a whole.
+            other.append({"field": key, "old": old.get(key), "new": new.get(key)})
     layout_changed = old.get("layout") != new.get("layout") or ("layout" in old) != ("layout" in new)
     identical = canonical_json(old) == canonical_json(new)
     structural = bool(

@@ -252,7 +252,9 @@ class Diff(BaseModel):
     processors: ProcessorsDiff
     states: StatesDiff
     parameters: ParametersDiff
-    other: list[FieldChange] = Field(description="Other top-level fields (name, platform, cycle, ...).")
+    other: list[FieldChange] = Field(
+        description="Other top-level fields (name, platform, cycle, ...), and a section whose shape changed."
+    )
 
 
 class CommentCreate(BaseModel):

@@ -1,0 +1,65 @@
+"""POST /api/validate answers what `dd-designer check --json` prints; saves store the same answer."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+import codegen.check
+from backend.checking import CHECKER_CRASH
+from backend.core.config import REPO_ROOT
+
+EXAMPLES = sorted(REPO_ROOT.glob("examples/*.yaml"))
+DIAGNOSTIC_KEYS = {"severity", "code", "message", "processor", "state", "line", "column"}
+
+
+@pytest.mark.parametrize("path", EXAMPLES, ids=[p.stem for p in EXAMPLES])
+def test_validate_matches_check_json(admin, path):
+    document = yaml.safe_load(path.read_text())
+    answer = admin.post("/api/validate", json={"document": document})
+    assert answer.status_code == 200
+    cli = subprocess.run(
+        [sys.executable, "-m", "backend", "check", str(path), "--json"],
+        capture_output=True,
+        text=True,
+        cwd=REPO_ROOT,
+        timeout=60,
+    )
+    assert answer.json() == json.loads(cli.stdout)
+    assert answer.json()["ok"] is True, answer.json()["diagnostics"]
+    assert all(set(entry) == {"processor", "kind", "level"} for entry in answer.json()["schedule"])
+
+
+def test_a_bad_document_is_a_200_with_diagnostics(admin):
+    answer = admin.post(
+        "/api/validate", json={"document": {"dd": 1, "name": "x", "processors": [{"kind": "?"}]}}
+    )
+    assert answer.status_code == 200
+    result = answer.json()
+    assert result["ok"] is False
+    assert result["diagnostics"] and all(set(d) == DIAGNOSTIC_KEYS for d in result["diagnostics"])
+
+
+def test_saving_stores_the_same_answer_as_validate(admin):
+    document = yaml.safe_load(EXAMPLES[0].read_text())
+    validated = admin.post("/api/validate", json={"document": document}).json()
+    created = admin.post("/api/models", json={"document": document}).json()
+    assert created["check"] == validated
+    assert created["revision"]["ok"] is validated["ok"]
+
+
+def test_a_checker_crash_is_a_diagnostic_not_a_500(admin, monkeypatch):
+    def crash(document, **kwargs):
+        raise ZeroDivisionError("boom")
+
+    monkeypatch.setattr(codegen.check, "check_document", crash)
+    answer = admin.post("/api/validate", json={"document": {"name": "x"}})
+    assert answer.status_code == 200
+    [diagnostic] = answer.json()["diagnostics"]
+    assert diagnostic["code"] == CHECKER_CRASH and "boom" in diagnostic["message"]
+    saved = admin.post("/api/models", json={"document": {"name": "x"}})
+    assert saved.status_code == 201 and saved.json()["revision"]["ok"] is False
