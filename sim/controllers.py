@@ -1,0 +1,173 @@
+"""Controllers for a scenario: each team's model checked, generated once and instantiated per robot.
+
+`controller_factory(scenario, scenario_file)` gives the `factory(team, robot_index)` that
+`sim.engine.Engine` takes. Model paths are relative to the scenario file or to the repository
+root; a model that is missing, unreadable or has errors is a `ScenarioError` naming that file
+and listing its diagnostics, so that the run never starts with a broken behavior system.
+"""
+
+import inspect
+from collections.abc import Callable, Mapping
+from pathlib import Path
+from typing import Any
+
+from codegen.check import check_document
+from codegen.loading import LoadError, read_structured
+from sim.document import ScenarioError
+from sim.engine import Controller, ControllerFactory
+from sim.scenario import Scenario, TeamEntry
+
+REPOSITORY = Path(__file__).resolve().parent.parent
+KINDS = ("python", "cpp")
+
+
+def resolve_model(name: str, scenario_file: str | Path | None) -> Path | None:
+    """The model file `name` names: absolute, next to the scenario file, or in the repository."""
+    path = Path(name)
+    if path.is_absolute():
+        return path if path.is_file() else None
+    bases = [Path(scenario_file).resolve().parent] if scenario_file else []
+    bases += [REPOSITORY, Path.cwd()]
+    return next((base / path for base in bases if (base / path).is_file()), None)
+
+
+def check_model(path: Path) -> Any:
+    """The checked program (IR) of a model file, or a `ScenarioError` with its diagnostics."""
+    try:
+        data = read_structured(path)
+    except LoadError as exc:
+        raise ScenarioError(path, [_problem(d) for d in exc.diagnostics]) from None
+    result = check_document(data, source=str(path), base_dir=path.resolve().parent)
+    if not result.ok:
+        errors = [d for d in result.diagnostics if str(d.severity) == "error"]
+        raise ScenarioError(path, [_problem(d) for d in errors])
+    return result.program
+
+
+def _problem(d) -> tuple[str, str]:
+    where = []
+    if d.processor:
+        where.append(f"processor {d.processor}")
+    if d.state:
+        where.append(f"state {d.state}")
+    if d.line is not None:
+        where.append(f"line {d.line}")
+    return ", ".join(where), f"{d.code}: {d.message}"
+
+
+def python_class(program) -> type:
+    try:
+        from codegen.targets.python import load_controller
+    except ImportError:
+        raise NotImplementedError("the Python target (codegen.targets.python) is not available") from None
+    return load_controller(program)
+
+
+def cpp_class(program) -> type:
+    """The compiled C++ controller class (ctypes); its module is part of the C++ target."""
+    try:
+        from codegen.cpp_controller import load_cpp_controller
+    except ImportError:
+        raise NotImplementedError(
+            "the C++ controller wrapper (codegen.cpp_controller) is not available"
+        ) from None
+    return load_cpp_controller(program)
+
+
+BUILDERS: dict[str, Callable[[Any], type]] = {"python": python_class, "cpp": cpp_class}
+
+
+def with_monitor(cls: type) -> type:
+    """The generated class with the engine's `monitor` attribute (its MONITOR), as a subclass so
+    that the per-cycle calls stay direct method calls."""
+    if hasattr(cls, "monitor"):
+        return cls
+    return type(cls.__name__, (cls,), {"monitor": getattr(cls, "MONITOR", None)})
+
+
+def instantiate(cls: type, parameters: Mapping[str, float]) -> Controller:
+    """One controller with parameter overrides, whatever way the generated class takes them:
+    a `parameters` keyword, keyword arguments, `set_parameter(name, value)` or attributes."""
+    if not parameters:
+        return cls()
+    try:
+        signature = inspect.signature(cls)
+        names = signature.parameters
+    except (TypeError, ValueError):
+        names = {}
+    if "parameters" in names:
+        return cls(parameters=dict(parameters))
+    if any(p.kind is inspect.Parameter.VAR_KEYWORD for p in names.values()) or all(
+        k in names for k in parameters
+    ):
+        return cls(**parameters)
+    ctrl = cls()
+    for name, value in parameters.items():
+        if hasattr(ctrl, "set_parameter"):
+            ctrl.set_parameter(name, value)
+        else:
+            setattr(ctrl, name, value)
+    return ctrl
+
+
+def controller_factory(
+    scenario: Scenario, scenario_file: str | Path | None = None, controller: str | None = None
+) -> ControllerFactory:
+    """`factory(team, robot_index)` for every robot of the scenario; `controller` ("python" or
+    "cpp") overrides each team's `controller` entry. Models are checked and generated here, once
+    per (model, kind), so that a broken one fails before the first cycle."""
+    where = scenario_file or "<scenario>"
+    programs: dict[Path, Any] = {}
+    models: list[list[Path]] = []  # per team, the model file of each robot
+    for t, team in enumerate(scenario.teams):
+        kind = controller or team.controller
+        if kind not in KINDS:
+            raise ScenarioError(
+                where, [(f"teams[{t}].controller", f"expected one of {list(KINDS)}, got {kind!r}")]
+            )
+        paths = []
+        for r, robot in enumerate(team.robots):
+            field = f"teams[{t}].robots[{r}].model" if robot.model else f"teams[{t}].model"
+            path = resolve_model(robot.model or team.model, scenario_file)
+            if path is None:
+                raise ScenarioError(where, [(field, f"model file {robot.model or team.model!r} not found")])
+            path = path.resolve()
+            if path not in programs:
+                programs[path] = check_model(path)
+            paths.append(path)
+        _check_overrides(where, t, team, [programs[p] for p in paths])
+        models.append(paths)
+
+    classes: dict[tuple[Path, str], type] = {}
+    plan: dict[str, list[tuple[type, dict[str, float]]]] = {}
+    for t, (team, paths) in enumerate(zip(scenario.teams, models, strict=True)):
+        kind = controller or team.controller
+        entries = []
+        for path in paths:
+            if (path, kind) not in classes:
+                try:
+                    classes[path, kind] = with_monitor(BUILDERS[kind](programs[path]))
+                except NotImplementedError as exc:
+                    raise ScenarioError(where, [(f"teams[{t}].controller", str(exc))]) from None
+            known = {p.name for p in programs[path].parameters}
+            overrides = {k: v for k, v in team.parameters.items() if k in known}
+            entries.append((classes[path, kind], overrides))
+        plan[team.name] = entries
+
+    def factory(team: TeamEntry, robot_index: int) -> Controller:
+        cls, parameters = plan[team.name][robot_index]
+        return instantiate(cls, parameters)
+
+    return factory
+
+
+def _check_overrides(where, t: int, team: TeamEntry, programs: list) -> None:
+    """Every override must name a parameter of at least one of the team's models."""
+    known = {p.name for program in programs for p in program.parameters}
+    problems = [
+        (f"teams[{t}].parameters.{name}", f"not a parameter of the model, expected one of {sorted(known)}")
+        for name in team.parameters
+        if name not in known
+    ]
+    if problems:
+        raise ScenarioError(where, problems)
