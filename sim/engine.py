@@ -251,7 +251,8 @@ class Engine:
             "cycles": self.cycle,
             "wall_s": wall,
             "realtime_factor": seconds / wall if wall > 0 else math.inf,
-            "score": dict(self.referee.score),
+            # Goals of the teams that play (in a shot suite the shooters are no team: see "shots").
+            "score": {team.name: self.referee.score[team.name] for team in self.scenario.teams},
             "shots": shots,
             "shot_results": [s.public() for s in self.shots.results] if self.shots else [],
         }

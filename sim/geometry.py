@@ -8,6 +8,7 @@ are computed once per robot, not once per beam.
 import numpy as np
 
 INF = np.inf
+TWO_PI = 2.0 * np.pi
 
 
 def cast(ox, oy, dx, dy, segments: np.ndarray, circles: np.ndarray, max_range: float) -> np.ndarray:
@@ -110,3 +111,83 @@ def _sweep_circles(px, py, vx, vy, cx, cy, r):
     d = np.hypot(hx, hy)
     normal = (hx / d, hy / d) if d > 0 else (-vx / np.sqrt(a), -vy / np.sqrt(a))
     return float(t[i]), normal, i
+
+
+def cast_fans(ox, oy, centre, half, cos_beam, sin_beam, segments, normals, circles, max_range):
+    """Distances (N, B) along fans of B beams evenly spread over [-half, half] about `centre` (N,).
+
+    The same result as `cast`, but each (origin, obstacle) pair only visits the beams inside the
+    angle the obstacle covers, so the work grows with the beams that can hit something rather
+    than with beams x obstacles. Needs half <= pi / 2 (a fan of at most 180 degrees).
+    `cos_beam`, `sin_beam` (N, B) are the world directions of the beams.
+    """
+    n, beams = cos_beam.shape
+    ns = len(segments)
+    ox, oy, centre = ox[:, None], oy[:, None], centre[:, None]
+    # Segments: the angles of both ends from each origin, relative to the fan centre.
+    ax, ay = segments[:, 0] - ox, segments[:, 1] - oy
+    bx, by = segments[:, 2] - ox, segments[:, 3] - oy
+    ends = _wrap(np.arctan2(np.concatenate([ay, by], axis=1), np.concatenate([ax, bx], axis=1)) - centre)
+    lo, hi = np.minimum(ends[:, :ns], ends[:, ns:]), np.maximum(ends[:, :ns], ends[:, ns:])
+    # A segment seen across the back (+-pi) covers [hi, pi] and [-pi, lo]; only one of the two
+    # parts can reach a fan of at most 180 degrees.
+    behind, front = hi - lo > np.pi, hi <= half
+    lo, hi = (
+        np.where(behind, np.where(front, hi, -np.pi), lo),
+        np.where(behind, np.where(front, np.pi, lo), hi),
+    )
+    h = ax * normals[:, 0] + ay * normals[:, 1]  # signed distance of the segment's line
+    lo[np.abs(h) < 1e-12] = 4.0  # seen edge-on: no beam (4 rad is outside any fan)
+    with np.errstate(divide="ignore", invalid="ignore"):  # h = 0: edge-on, not used
+        # Along a beam d, the line is at t = h / (d . n) = 1 / (d . n / h).
+        qx_s, qy_s = normals[:, 0] / h, normals[:, 1] / h
+    # Circles: the angle they cover.
+    wx, wy = circles[:, 0] - ox, circles[:, 1] - oy
+    d2 = wx * wx + wy * wy
+    c = d2 - circles[:, 2] ** 2
+    spread = np.arcsin(np.minimum(circles[:, 2] / np.sqrt(d2), 1.0))
+    middle = _wrap(np.arctan2(wy, wx) - centre)
+    lo_c = np.where(c > 0.0, middle - spread, 4.0)  # an origin inside: its own body
+    first, count = _beam_range(
+        np.concatenate([lo, lo_c], axis=1), np.concatenate([hi, middle + spread], axis=1), half, beams
+    )
+    pair, robot, beam = _enumerate(first, count)
+    ray = robot * beams + beam
+    qx = np.concatenate([qx_s, wx], axis=1).ravel()[pair]
+    qy = np.concatenate([qy_s, wy], axis=1).ravel()[pair]
+    dot = qx * cos_beam.ravel()[ray] + qy * sin_beam.ravel()[ray]
+    is_line = pair % (ns + len(circles)) < ns
+    cc = np.concatenate([np.zeros((n, ns)), c], axis=1).ravel()[pair]
+    with np.errstate(divide="ignore"):
+        t = np.where(is_line, 1.0 / dot, dot - np.sqrt(np.maximum(dot * dot - cc, 0.0)))
+    out = np.full(n * beams, max_range)
+    np.minimum.at(out, ray, np.where(t >= 0.0, t, max_range))
+    return out.reshape(n, beams)
+
+
+def _wrap(a):
+    # Faster than the floating-point modulo, and the same within rounding: angles into [-pi, pi].
+    return a - TWO_PI * np.rint(a * (1.0 / TWO_PI))
+
+
+def _beam_range(lo, hi, half, beams):
+    """First beam index and number of beams whose angle lies in [lo, hi] (angles from the fan centre)."""
+    per_radian = (beams - 1) / (2.0 * half)
+    eps = 1e-9  # in beams: a beam through a shared corner belongs to both segments
+    with np.errstate(invalid="ignore"):
+        first = np.ceil(np.maximum((lo + half) * per_radian - eps, 0.0))
+        last = np.floor(np.minimum((hi + half) * per_radian + eps, beams - 1.0))
+        count = np.maximum(last - first + 1.0, 0.0)
+    return first.astype(np.int64), count.astype(np.int64)
+
+
+def _enumerate(first, count):
+    """(pair, origin, beam) for every beam of every (origin, obstacle) pair with count > 0."""
+    flat_count = count.ravel()
+    pairs = np.flatnonzero(flat_count)
+    c = flat_count[pairs]
+    pair = np.repeat(pairs, c)
+    # Within a run of one pair, beam = first + position in the run.
+    shift = np.repeat(np.cumsum(c) - c - first.ravel()[pairs], c)
+    beam = np.arange(len(pair)) - shift
+    return pair, pair // count.shape[1], beam

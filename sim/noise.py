@@ -33,3 +33,21 @@ def generators(seed: int) -> dict[str, np.random.Generator]:
     """One independent Generator per stream name, all from `seed`."""
     children = np.random.SeedSequence(seed).spawn(len(STREAMS))
     return {name: np.random.default_rng(child) for name, child in zip(STREAMS, children, strict=True)}
+
+
+class GaussianTable:
+    """Standard normal samples for the per-beam sensor noise, cut from a table drawn once.
+
+    Each call takes a window at a random offset (from the seeded generator), which costs a few
+    microseconds instead of drawing a fresh sample per laser beam every cycle; windows of
+    successive cycles rarely overlap (the table is much longer than one cycle's draw).
+    """
+
+    def __init__(self, rng: np.random.Generator, size: int = 1 << 18):
+        self.rng = rng
+        self.table = rng.standard_normal(size)
+
+    def normal(self, scale: float, shape: tuple[int, ...]) -> np.ndarray:
+        count = int(np.prod(shape))
+        start = int(self.rng.integers(0, len(self.table) - count))
+        return self.table[start : start + count].reshape(shape) * scale

@@ -11,8 +11,8 @@ from dataclasses import field as dataclass_field
 
 import numpy as np
 
-from sim.geometry import cast
-from sim.noise import OdometryModel, VisionModel
+from sim.geometry import cast, cast_fans
+from sim.noise import GaussianTable, OdometryModel, VisionModel
 from sim.world import World, wrap
 
 IMPLEMENTED = {
@@ -60,6 +60,10 @@ class Sensors:
         unknown = sorted(set(platform.sensors) - IMPLEMENTED)
         if unknown:
             raise ValueError(f"platform {platform.name}: the simulator has no model for sensors {unknown}")
+        if platform.laser_fov > np.pi + 1e-9:
+            raise ValueError(
+                f"platform {platform.name}: laser fields of view above 180 degrees are not simulated"
+            )
         self.world, self.rng, self.vision, self.odometry = world, rng, vision, odometry
         self.names = list(platform.sensors)
         self.kinds = {name: _kind(platform.sensors[name].type) for name in self.names}
@@ -70,12 +74,17 @@ class Sensors:
         self._ir_cos, self._ir_sin = np.cos(p.ir_mounts[:, 2]), np.sin(p.ir_mounts[:, 2])
         self.robot_id = np.array([int((world.team[:i] == world.team[i]).sum()) for i in range(n)])
         goals = [world.field.opponent_goal_of, world.field.goal_of]
-        self._goal_xy = np.array([[g(world.team_names[t]).centre for t in world.team] for g in goals])
+        goal_xy = np.array([[g(world.team_names[t]).centre for t in world.team] for g in goals])
+        self._targets = np.zeros((2, n, len(VISION_TARGETS)))
+        self._targets[:, :, 1] = goal_xy[0].T
+        self._targets[:, :, 2] = goal_xy[1].T
+        self._not_self = ~np.eye(n, dtype=bool)
         self._odo_start = world.start_pose.copy()
         self._odo_error = np.zeros((n, 3))
         self._odo_last = world.pose.copy()
         self._odo_scale = np.zeros(n)
-        if rng is not None and odometry.scale_error > 0:
+        if rng is not None:
+            self.gauss = GaussianTable(rng)
             self._odo_scale = rng.normal(0.0, odometry.scale_error, n)
 
     def reset_odometry(self, indices=None) -> None:
@@ -112,12 +121,15 @@ class Sensors:
         c, s = np.cos(w.pose[:, 2:3]), np.sin(w.pose[:, 2:3])
         circles = self._circles()
         mx, my = p.laser_mount[0], p.laser_mount[1]
-        laser = cast(
-            x + c * mx - s * my,
-            y + s * mx + c * my,
+        laser = cast_fans(
+            (x + c * mx - s * my)[:, 0],
+            (y + s * mx + c * my)[:, 0],
+            w.pose[:, 2] + p.laser_mount[2],
+            p.laser_fov / 2,
             c * self._beam_cos - s * self._beam_sin,
             s * self._beam_cos + c * self._beam_sin,
             w.segments,
+            w.normals,
             circles,
             p.laser_max,
         )
@@ -134,12 +146,13 @@ class Sensors:
         if self.rng is not None:
             if p.laser_noise > 0:
                 echo = laser < p.laser_max
-                laser = np.where(echo, laser + self.rng.normal(0.0, p.laser_noise, laser.shape), laser)
+                laser = np.where(echo, laser + self.gauss.normal(p.laser_noise, laser.shape), laser)
             if p.ir_noise > 0:
                 echo = ir < p.ir_range[1]
-                ir = np.where(echo, ir + self.rng.normal(0.0, p.ir_noise, ir.shape), ir)
-        np.clip(laser, 0.0, p.laser_max, out=laser)
-        np.clip(ir, p.ir_range[0], p.ir_range[1], out=ir)
+                ir = np.where(echo, ir + self.gauss.normal(p.ir_noise, ir.shape), ir)
+        # (np.minimum/np.maximum: np.clip's Python wrapper costs more than the arithmetic here)
+        np.minimum(np.maximum(laser, 0.0, out=laser), p.laser_max, out=laser)
+        np.minimum(np.maximum(ir, p.ir_range[0], out=ir), p.ir_range[1], out=ir)
         laser[~w.active] = p.laser_max
         ir[~w.active] = p.ir_range[1]
         return laser, ir
@@ -148,41 +161,36 @@ class Sensors:
         w, v = self.world, self.vision
         n = w.n
         x, y, phi = w.pose[:, 0], w.pose[:, 1], w.pose[:, 2]
-        targets = {
-            "ball": (np.full(n, w.ball[0]), np.full(n, w.ball[1])),
-            "goal_opp": (self._goal_xy[0, :, 0], self._goal_xy[0, :, 1]),
-            "goal_own": (self._goal_xy[1, :, 0], self._goal_xy[1, :, 1]),
-        }
-        # The nearest other robot, of either team.
+        rows = np.arange(n)
+        # The nearest other robot in view, of either team.
         dx = x[None, :] - x[:, None]
         dy = y[None, :] - y[:, None]
         dist = np.hypot(dx, dy)
         bearing = wrap(np.arctan2(dy, dx) - phi[:, None])
-        visible = w.active[None, :] & w.active[:, None] & ~np.eye(n, dtype=bool) & (np.abs(bearing) <= v.fov)
+        visible = (w.active[None, :] & w.active[:, None]) & self._not_self & (np.abs(bearing) <= v.fov)
         nearest = np.argmin(np.where(visible, dist, np.inf), axis=1)
-        rows = np.arange(n)
-        targets["robot"] = (x[nearest], y[nearest])
+        # Targets in the order of VISION_TARGETS: ball, opponent goal, own goal, nearest robot.
+        tx, ty = self._targets[0].copy(), self._targets[1].copy()  # goals filled in once
+        tx[:, 0], ty[:, 0] = w.ball[0], w.ball[1]
+        tx[:, 3], ty[:, 3] = x[nearest], y[nearest]
+        tx -= x[:, None]
+        ty -= y[:, None]
+        d = np.hypot(tx, ty)
+        a = wrap(np.arctan2(ty, tx) - phi[:, None])
+        seen = (np.abs(a) <= v.fov) & (d <= v.max_dist) & w.active[:, None]
+        seen[:, 0] &= ~self._ball_hidden()
+        seen[:, 3] &= visible[rows, nearest]
         if self.rng is not None:
-            angle_noise = self.rng.normal(0.0, v.angle_noise, (n, 4))
-            dist_noise = self.rng.normal(0.0, v.dist_noise, (n, 4))
-            dropped = self.rng.random((n, 4)) < v.dropout
+            noise = self.gauss.normal(1.0, (n, 8))
+            a = wrap(a + v.angle_noise * noise[:, :4])
+            d = d * (1.0 + v.dist_noise * noise[:, 4:])
+            seen &= self.rng.random((n, 4)) >= v.dropout
+        a = np.where(seen, a, 0.0)
+        d = np.where(seen, d, 0.0)
         for k, name in enumerate(VISION_TARGETS):
-            tx, ty = targets[name]
-            ddx, ddy = tx - x, ty - y
-            d = np.hypot(ddx, ddy)
-            a = wrap(np.arctan2(ddy, ddx) - phi)
-            seen = w.active & (np.abs(a) <= v.fov) & (d <= v.max_dist)
-            if name == "ball":
-                seen &= ~self._ball_hidden()
-            elif name == "robot":
-                seen &= visible[rows, nearest]
-            if self.rng is not None:
-                a = wrap(a + angle_noise[:, k])
-                d = d * (1.0 + dist_noise[:, k])
-                seen &= ~dropped[:, k]
-            out[f"{name}_seen"] = seen
-            out[f"{name}_angle"] = np.where(seen, a, 0.0)
-            out[f"{name}_dist"] = np.where(seen, d, 0.0)
+            out[f"{name}_seen"] = seen[:, k]
+            out[f"{name}_angle"] = a[:, k]
+            out[f"{name}_dist"] = d[:, k]
 
     def _ball_hidden(self) -> np.ndarray:
         """Robots whose line of sight to the ball passes through another robot's body."""
@@ -193,7 +201,7 @@ class Sensors:
         rel = p[None, :, :] - p[:, None, :]  # other robot j seen from i
         s = np.clip((rel * e[:, None, :]).sum(axis=2) / length2[:, None], 0.0, 1.0)
         gap = np.hypot(rel[..., 0] - s * e[:, None, 0], rel[..., 1] - s * e[:, None, 1])
-        blocks = (gap < w.radius) & w.active[None, :] & ~np.eye(w.n, dtype=bool)
+        blocks = (gap < w.radius) & w.active[None, :] & self._not_self
         return blocks.any(axis=1)
 
     def _odometry(self, out: dict) -> None:
@@ -202,7 +210,7 @@ class Sensors:
         if self.rng is not None:
             ds = np.hypot(*(pose[:, :2] - self._odo_last[:, :2]).T)
             dphi = np.abs(wrap(pose[:, 2] - self._odo_last[:, 2]))
-            step = self.rng.standard_normal((w.n, 3))
+            step = self.gauss.normal(1.0, (w.n, 3))
             self._odo_error[:, 0:2] += step[:, 0:2] * (o.position_walk * np.sqrt(ds))[:, None]
             self._odo_error[:, 2] += step[:, 2] * o.heading_walk * np.sqrt(dphi) + o.heading_per_metre * ds
         self._odo_last = pose.copy()

@@ -27,8 +27,8 @@ class BallPhysics:
 
 
 def wrap(a):
-    """Angles into [-pi, pi)."""
-    return (a + np.pi) % (2.0 * np.pi) - np.pi
+    """Angles into [-pi, pi] (faster than a floating-point modulo)."""
+    return a - 2.0 * np.pi * np.rint(a * (0.5 / np.pi))
 
 
 class World:
@@ -78,6 +78,8 @@ class World:
         hi = np.concatenate([hi, self.posts[:, :2] + self.posts[:, 2:3]])
         self._static_lo = lo - ball_physics.radius
         self._static_hi = hi + ball_physics.radius
+        grow = self.radius + 2e-3  # the bumper feels contact within 1 mm
+        self._robot_lo, self._robot_hi = lo - grow, hi + grow
 
     # ----- placing things -----------------------------------------------------------------------
 
@@ -104,12 +106,12 @@ class World:
 
     def _drive(self, command: np.ndarray) -> None:
         b, dt = self.body, self.dt
-        target_u = np.clip(command[:, 0], -b.max_speed, b.max_speed)
-        target_w = np.clip(command[:, 1], -b.max_turn, b.max_turn)
-        u = self.speed[:, 0] + np.clip(target_u - self.speed[:, 0], -b.max_accel * dt, b.max_accel * dt)
-        w = self.speed[:, 1] + np.clip(
-            target_w - self.speed[:, 1], -b.max_turn_accel * dt, b.max_turn_accel * dt
-        )
+        # np.minimum/np.maximum rather than np.clip: its Python wrapper costs more than the work.
+        target_u = np.minimum(np.maximum(command[:, 0], -b.max_speed), b.max_speed)
+        target_w = np.minimum(np.maximum(command[:, 1], -b.max_turn), b.max_turn)
+        du, dw = b.max_accel * dt, b.max_turn_accel * dt
+        u = self.speed[:, 0] + np.minimum(np.maximum(target_u - self.speed[:, 0], -du), du)
+        w = self.speed[:, 1] + np.minimum(np.maximum(target_w - self.speed[:, 1], -dw), dw)
         u[~self.active] = 0.0
         w[~self.active] = 0.0
         self.speed[:, 0], self.speed[:, 1] = u, w
@@ -129,34 +131,54 @@ class World:
         p = self.pose[idx, :2]
         touching = np.zeros(len(idx), dtype=bool)
         for _ in range(iterations):
-            moved = False
-            cx, cy, d = closest_on_segments(p[:, 0], p[:, 1], self.segments)
-            touching |= (d < r + 1e-3).any(axis=1)
-            pen = r - d
+            moved = self._push_out_of_static(p, touching)
+            dx = p[:, None, 0] - p[None, :, 0]
+            dy = p[:, None, 1] - p[None, :, 1]
+            d = np.hypot(dx, dy)
+            np.fill_diagonal(d, np.inf)
+            touching |= (d < 2 * r + 1e-3).any(axis=1)
+            pen = 2 * r - d
             if (pen > 1e-12).any():
-                k = np.maximum(pen, 0.0) / np.maximum(d, 1e-12)
-                p[:, 0] += (k * (p[:, 0:1] - cx)).sum(axis=1)
-                p[:, 1] += (k * (p[:, 1:2] - cy)).sum(axis=1)
+                k = 0.5 * np.maximum(pen, 0.0) / np.maximum(d, 1e-12)
+                p[:, 0] += (k * dx).sum(axis=1)
+                p[:, 1] += (k * dy).sum(axis=1)
                 moved = True
-            for circles, share in ((self.posts, 1.0), (None, 0.5)):
-                centres = p if circles is None else circles[:, :2]
-                reach = 2 * r if circles is None else r + circles[:, 2]
-                dx = p[:, None, 0] - centres[None, :, 0]
-                dy = p[:, None, 1] - centres[None, :, 1]
-                d = np.hypot(dx, dy)
-                if circles is None:
-                    np.fill_diagonal(d, np.inf)
-                touching |= (d < reach + 1e-3).any(axis=1)
-                pen = reach - d
-                if (pen > 1e-12).any():
-                    k = share * np.maximum(pen, 0.0) / np.maximum(d, 1e-12)
-                    p[:, 0] += (k * dx).sum(axis=1)
-                    p[:, 1] += (k * dy).sum(axis=1)
-                    moved = True
             if not moved:
                 break
         self.pose[idx, :2] = p
         self.bumper[idx] = touching
+
+    def _push_out_of_static(self, p: np.ndarray, touching: np.ndarray) -> bool:
+        """Robots at p (changed in place) out of walls and posts; only those near one are looked at."""
+        r = self.radius
+        near = ((p[:, None, :] >= self._robot_lo) & (p[:, None, :] <= self._robot_hi)).all(axis=2).any(axis=1)
+        if not near.any():
+            return False
+        rows = np.flatnonzero(near)
+        q = p[rows]
+        moved = False
+        cx, cy, d = closest_on_segments(q[:, 0], q[:, 1], self.segments)
+        touching[rows] |= (d < r + 1e-3).any(axis=1)
+        pen = r - d
+        if (pen > 1e-12).any():
+            k = np.maximum(pen, 0.0) / np.maximum(d, 1e-12)
+            q[:, 0] += (k * (q[:, 0:1] - cx)).sum(axis=1)
+            q[:, 1] += (k * (q[:, 1:2] - cy)).sum(axis=1)
+            moved = True
+        if len(self.posts):
+            dx = q[:, None, 0] - self.posts[None, :, 0]
+            dy = q[:, None, 1] - self.posts[None, :, 1]
+            d = np.hypot(dx, dy)
+            reach = r + self.posts[:, 2]
+            touching[rows] |= (d < reach + 1e-3).any(axis=1)
+            pen = reach - d
+            if (pen > 1e-12).any():
+                k = np.maximum(pen, 0.0) / np.maximum(d, 1e-12)
+                q[:, 0] += (k * dx).sum(axis=1)
+                q[:, 1] += (k * dy).sum(axis=1)
+                moved = True
+        p[rows] = q
+        return moved
 
     def _kick(self, pressed: np.ndarray) -> None:
         rising = pressed & ~self.kick_held & self.active
@@ -243,6 +265,8 @@ class World:
 
     def _out_of_walls(self, pos: np.ndarray, rb: float) -> np.ndarray:
         """A ball pushed into a wall or post by a robot is put back on the field side."""
+        if not ((pos >= self._static_lo) & (pos <= self._static_hi)).all(axis=1).any():
+            return pos
         cx, cy, d = closest_on_segments(pos[0:1], pos[1:2], self.segments)
         for k in np.flatnonzero(d[0] < rb):
             if d[0, k] > 1e-12:

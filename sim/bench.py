@@ -1,0 +1,65 @@
+"""Speed of the world and the sensors alone (no controllers), for `dd-designer bench sim --speed`."""
+
+import math
+import time
+
+import numpy as np
+
+from sim.field import load_field
+from sim.noise import generators
+from sim.platform import load_platform
+from sim.scenario import load_scenario, scenario_path
+from sim.sensors import Sensors
+from sim.world import World
+
+
+def bench_world(seconds: float = 20.0, seed: int = 1) -> dict:
+    """Microseconds per 20 ms cycle for physics and for all sensors of the 4 vs 4 match.
+
+    The robots follow a fixed script (curves, kicks) so that walls, robots and ball collide as
+    in play. Example: bench_world(10) -> {"cycles": 500, "physics_us": ..., "sensors_us": ...}.
+    """
+    scenario, _ = load_scenario(scenario_path("match-4v4"))
+    field, platform = load_field(scenario.field), load_platform()
+    poses = [r.pose for t in scenario.teams for r in t.robots]
+    team = [k for k, t in enumerate(scenario.teams) for _ in t.robots]
+    world = World(field, platform, poses, team, [t.name for t in scenario.teams], scenario.cycle)
+    world.place_ball((0.0, 0.0), (1.5, 0.7))
+    sensors = Sensors(world, generators(seed)["sensors"])
+    cycles = round(seconds / scenario.cycle)
+    n = world.n
+    phase = np.arange(n) * 0.7
+    physics = reading = dicts = 0.0
+    command = np.zeros((n, 3))
+    for k in range(cycles):
+        t = k * scenario.cycle
+        start = time.perf_counter()
+        frame = sensors.read()
+        middle = time.perf_counter()
+        frame.robots()
+        end = time.perf_counter()
+        command[:, 0] = 1.5 * np.cos(0.3 * t + phase)
+        command[:, 1] = 2.0 * np.sin(0.5 * t + phase)
+        command[:, 2] = (k + np.arange(n)) % 50 < 2
+        world.step(command)
+        physics += time.perf_counter() - end
+        reading += middle - start
+        dicts += end - middle
+    per = 1e6 / cycles
+    total = (physics + reading + dicts) * per
+    return {
+        "cycles": cycles,
+        "robots": n,
+        "laser_beams": platform.laser_beams,
+        "physics_us": physics * per,
+        "sensors_us": reading * per,
+        "sensor_dicts_us": dicts * per,
+        "total_us": total,
+        "realtime_factor": scenario.cycle * 1e6 / total if total > 0 else math.inf,
+    }
+
+
+if __name__ == "__main__":
+    import json
+
+    print(json.dumps(bench_world(), indent=2))
