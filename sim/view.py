@@ -8,7 +8,7 @@ are given; `serve(view)` is the wall-clock loop that the `dd-designer view` comm
 
 import math
 import time
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -271,7 +271,7 @@ class _View:
 class LiveView(_View):
     """A scenario simulated as it is drawn."""
 
-    def __init__(self, server: viser.ViserServer, make_engine: "callable"):
+    def __init__(self, server: viser.ViserServer, make_engine: Callable[[], Engine]):
         self.make_engine = make_engine
         self.engine: Engine = make_engine()
         self.dt = self.engine.dt
