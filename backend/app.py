@@ -20,7 +20,7 @@ from backend.core.config import Settings
 from backend.core.db import Database
 
 # Modules of backend.api.routes whose `router` is mounted under /api, in the order /docs lists them.
-ROUTERS = ["auth", "users", "models", "revisions", "review", "platforms", "validate"]
+ROUTERS = ["auth", "users", "models", "revisions", "review", "platforms", "validate", "jobs", "runs"]
 
 DESCRIPTION = """
 The DD-Designer service: stored Dual Dynamics behavior models with immutable revisions,
@@ -71,6 +71,7 @@ def create_app(settings: Settings | None = None, *, database: Database | None = 
     for name in ROUTERS:
         module = importlib.import_module(f"backend.api.routes.{name}")
         app.include_router(module.router, prefix="/api")
+    app.include_router(importlib.import_module("backend.api.routes.live").router)  # websockets, under /ws
 
     @app.get("/", include_in_schema=False)
     def root() -> RedirectResponse:

@@ -1,0 +1,41 @@
+"""Live monitoring runs: what `/ws/runs/{name}` can watch right now."""
+
+from __future__ import annotations
+
+from fastapi import APIRouter, HTTPException, Request
+
+from backend.api.deps import Reader, SessionDep, SettingsDep
+from backend.api.permissions import authorize
+from backend.api.routes.jobs import get_hub
+from backend.jobs.wire import RunPublic
+
+router = APIRouter(tags=["jobs"])
+
+
+@router.get("/runs", summary="List live monitoring runs", response_model=list[RunPublic])
+def list_runs(request: Request, user: Reader, session: SessionDep, settings: SettingsDep) -> list[RunPublic]:
+    """Runs with a source pushing frames (a simulation job, an outside source on `/ws/ingest/{name}`)
+    or waiting for one (a simulation job that has not started yet). Runs of a model you may not
+    read are left out."""
+    listed = []
+    for run in get_hub(request.app).runs():
+        if run.ended:
+            continue
+        if run.model_id is not None:
+            try:
+                authorize(session, user, run.model_id, "read", anonymous_read=settings.allow_anonymous_read)
+            except HTTPException:
+                continue
+        listed.append(
+            RunPublic(
+                name=run.name,
+                source=run.source,
+                model_id=run.model_id,
+                robots=len(run.widths),
+                frames=run.seq,
+                clients=len(run.subscribers),
+                started_at=run.started_at,
+                live=run.attached,
+            )
+        )
+    return listed

@@ -1,0 +1,205 @@
+"""The executor seam: where job functions run. Two implementations of one small interface:
+
+- `LocalExecutor`: a small pool of worker processes on this machine (the default);
+- `DaskExecutor`: a Dask distributed cluster, when `DD_DASK_SCHEDULER` names its scheduler.
+
+Both run the same function, `backend.jobs.kinds.run_job`, and report progress the same way: the job
+calls `progress(fraction, message)`, the executor carries it back to this process and calls the
+`on_progress(job_id, fraction, message)` it was built with (from another thread).
+"""
+
+from __future__ import annotations
+
+import logging
+import multiprocessing
+import os
+import threading
+import time
+from abc import ABC, abstractmethod
+from collections.abc import Callable
+from concurrent.futures import Future, ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
+
+from backend.jobs.kinds import run_job
+from backend.jobs.spec import JobOutcome, JobSpec
+
+logger = logging.getLogger(__name__)
+
+OnProgress = Callable[[int, float, str], None]
+
+# A job reports at most this often; a simulation calls progress() every 50 cycles.
+PROGRESS_INTERVAL_S = 0.1
+DEFAULT_WORKERS = 2
+
+
+class Executor(ABC):
+    """Runs JobSpecs somewhere and hands back a concurrent.futures.Future of the JobOutcome."""
+
+    name: str
+
+    def __init__(self, on_progress: OnProgress):
+        self.on_progress = on_progress
+
+    @abstractmethod
+    def submit(self, spec: JobSpec) -> Future[JobOutcome]: ...
+
+    @abstractmethod
+    def shutdown(self) -> None: ...
+
+
+class _Throttle:
+    """progress(fraction, message) that forwards the first and last report and at most one
+    every PROGRESS_INTERVAL_S in between."""
+
+    def __init__(self, send: Callable[[float, str], None]):
+        self.send, self.last = send, 0.0
+
+    def __call__(self, fraction: float, message: str) -> None:
+        now = time.monotonic()
+        if fraction <= 0.0 or fraction >= 1.0 or now - self.last >= PROGRESS_INTERVAL_S:
+            self.last = now
+            self.send(max(0.0, min(1.0, float(fraction))), str(message))
+
+
+# --- local worker processes ---------------------------------------------------------------------
+
+_worker_queue = None
+
+
+def _init_worker(queue) -> None:
+    global _worker_queue
+    _worker_queue = queue
+
+
+def _run_local(spec: JobSpec) -> JobOutcome:
+    """Entry point in a worker process: progress goes back over the pool's queue."""
+    queue = _worker_queue
+    return run_job(spec, _Throttle(lambda f, m: queue.put((spec.job_id, f, m))))
+
+
+class LocalExecutor(Executor):
+    """A pool of `workers` processes. forkserver, not fork: the server has threads (a forked
+    child could inherit a held lock) and spawn would re-import everything for each worker."""
+
+    name = "local"
+
+    def __init__(self, on_progress: OnProgress, workers: int | None = None):
+        super().__init__(on_progress)
+        self.workers = workers or int(os.environ.get("DD_JOB_WORKERS", DEFAULT_WORKERS))
+        self._context = multiprocessing.get_context("forkserver")
+        self._context.set_forkserver_preload(["backend.jobs.kinds"])
+        self._queue = self._context.Queue()
+        self._lock = threading.Lock()
+        self._pool = self._new_pool()
+        self._drain = threading.Thread(target=self._forward_progress, name="dd-job-progress", daemon=True)
+        self._drain.start()
+
+    def _new_pool(self) -> ProcessPoolExecutor:
+        return ProcessPoolExecutor(
+            self.workers, mp_context=self._context, initializer=_init_worker, initargs=(self._queue,)
+        )
+
+    def _forward_progress(self) -> None:
+        while True:
+            item = self._queue.get()
+            if item is None:
+                return
+            try:
+                self.on_progress(*item)
+            except Exception:
+                logger.exception("progress handler failed")
+
+    def submit(self, spec: JobSpec) -> Future[JobOutcome]:
+        with self._lock:
+            try:
+                return self._pool.submit(_run_local, spec)
+            except BrokenProcessPool:
+                # A worker died (killed, out of memory); its job failed with it. Start afresh.
+                logger.warning("the job worker pool was broken; starting a new one")
+                self._pool.shutdown(wait=False, cancel_futures=True)
+                self._pool = self._new_pool()
+                return self._pool.submit(_run_local, spec)
+
+    def shutdown(self) -> None:
+        """Cancel queued jobs and stop running ones: a server that stops does not wait for them."""
+        with self._lock:
+            pool = self._pool
+            terminate = getattr(pool, "terminate_workers", None)  # Python 3.14
+            if terminate is not None:
+                terminate()
+            else:
+                # Before 3.14 the pool cannot kill its workers; its process table is the only handle.
+                workers = list((getattr(pool, "_processes", None) or {}).values())
+                pool.shutdown(wait=False, cancel_futures=True)
+                for process in workers:
+                    process.terminate()
+            pool.shutdown(wait=True, cancel_futures=True)
+        self._queue.put(None)
+        self._drain.join(timeout=5)
+        self._queue.close()
+        self._queue.join_thread()
+
+
+# --- Dask distributed ---------------------------------------------------------------------------
+
+DASK_TOPIC = "dd-job-progress"
+
+
+def _run_dask(spec: JobSpec) -> JobOutcome:
+    """Entry point on a Dask worker: progress goes back as worker events on DASK_TOPIC."""
+    from distributed import get_worker
+
+    worker = get_worker()
+
+    def send(fraction: float, message: str) -> None:
+        worker.log_event(DASK_TOPIC, {"job": spec.job_id, "progress": fraction, "message": message})
+
+    return run_job(spec, _Throttle(send))
+
+
+class DaskExecutor(Executor):
+    """Jobs go to the scheduler at `address`; results come back through distributed futures."""
+
+    name = "dask"
+
+    def __init__(self, on_progress: OnProgress, address: str):
+        super().__init__(on_progress)
+        from distributed import Client
+
+        self.address = address
+        self.client = Client(address, set_as_default=False, timeout="10s")
+        self.client.subscribe_topic(DASK_TOPIC, self._event)
+
+    def _event(self, event) -> None:
+        _timestamp, message = event
+        try:
+            self.on_progress(int(message["job"]), float(message["progress"]), str(message["message"]))
+        except Exception:
+            logger.exception("progress handler failed")
+
+    def submit(self, spec: JobSpec) -> Future[JobOutcome]:
+        done: Future[JobOutcome] = Future()
+        done.set_running_or_notify_cancel()
+        # pure=False: two jobs with equal specs are still two runs.
+        remote = self.client.submit(_run_dask, spec, pure=False, key=f"dd-job-{spec.job_id}-{time.time_ns()}")
+
+        def copy(finished) -> None:
+            try:
+                done.set_result(finished.result())
+            except BaseException as exc:
+                done.set_exception(exc)
+
+        remote.add_done_callback(copy)
+        return done
+
+    def shutdown(self) -> None:
+        self.client.unsubscribe_topic(DASK_TOPIC)
+        self.client.close()
+
+
+def make_executor(on_progress: OnProgress) -> Executor:
+    """A DaskExecutor when DD_DASK_SCHEDULER is set (e.g. tcp://10.0.0.5:8786), else local workers."""
+    address = os.environ.get("DD_DASK_SCHEDULER", "").strip()
+    if address:
+        return DaskExecutor(on_progress, address)
+    return LocalExecutor(on_progress)

@@ -1,0 +1,197 @@
+"""`JobService`: job rows in, work out to the executor, progress and outcomes back into the database.
+
+All writes of a running job go through one writer thread (progress from the executor's threads,
+outcomes from future callbacks), so that SQLite sees one writer for jobs and events keep their
+order. A job belongs to the server, not to the client that created it: a client may disconnect
+and come back to `GET /api/jobs/{id}`. The app keeps one service (`app.state.jobs`).
+
+One server process runs the jobs of a database: at startup, queued and running jobs are what a
+previous process left behind, and `recover()` fails them with RESTARTED.
+"""
+
+from __future__ import annotations
+
+import logging
+import queue
+import threading
+from collections.abc import Callable
+from concurrent.futures import CancelledError, Future
+from concurrent.futures.process import BrokenProcessPool
+from typing import Any
+
+from sqlalchemy import select, update
+from sqlalchemy.orm import Session
+
+from backend.artifacts import store_blob
+from backend.core.db import Database
+from backend.jobs.events import JobEvents
+from backend.jobs.executor import Executor, OnProgress, make_executor
+from backend.jobs.spec import RESTARTED, JobFailed, JobOutcome, JobSpec
+from backend.models import Job, Revision, User, utcnow
+
+logger = logging.getLogger(__name__)
+
+UNFINISHED = ("queued", "running")
+TERMINAL = ("succeeded", "failed")
+STOPPED = "server stopped while the job ran"
+
+
+def snapshot(job: Job) -> dict[str, Any]:
+    """What a job watcher is told each time the job changes."""
+    return {
+        "id": job.id,
+        "state": job.state,
+        "progress": job.progress,
+        "message": job.message,
+        "error": job.error,
+    }
+
+
+class JobService:
+    def __init__(self, db: Database, executor_factory: Callable[[OnProgress], Executor] = make_executor):
+        self.db = db
+        self.events = JobEvents()
+        self._writes: queue.Queue = queue.Queue()
+        self._submitted: set[int] = set()
+        self._writer = threading.Thread(target=self._write_loop, name="dd-job-writer", daemon=True)
+        self._writer.start()
+        self.executor = executor_factory(self._on_progress)
+
+    # --- lifecycle --------------------------------------------------------------------------------
+
+    def recover(self) -> int:
+        """Fail the jobs a previous server process left queued or running; how many there were."""
+        with self.db.begin() as session:
+            ids = list(session.scalars(select(Job.id).where(Job.state.in_(UNFINISHED))))
+            if ids:
+                session.execute(
+                    update(Job)
+                    .where(Job.id.in_(ids))
+                    .values(state="failed", error=RESTARTED, message=RESTARTED, finished_at=utcnow())
+                )
+        if ids:
+            logger.warning("failed %d jobs left unfinished by a previous server: %s", len(ids), ids)
+        return len(ids)
+
+    def close(self) -> None:
+        """Stop the executor (running jobs are abandoned), then fail what did not finish."""
+        self.executor.shutdown()
+        self._writes.put(None)
+        self._writer.join(timeout=10)
+        with self.db.begin() as session:
+            session.execute(
+                update(Job)
+                .where(Job.id.in_(self._submitted), Job.state.in_(UNFINISHED))
+                .values(state="failed", error=STOPPED, message=STOPPED, finished_at=utcnow())
+            )
+
+    # --- creating ---------------------------------------------------------------------------------
+
+    def create(
+        self,
+        session: Session,
+        *,
+        model_id: int,
+        revision: Revision,
+        kind: str,
+        params: dict[str, Any],
+        user: User | None,
+        other: Revision | None = None,
+        monitor: Callable[[int], dict[str, str]] | None = None,
+    ) -> Job:
+        """Insert the job row (committed), then hand the job to the executor.
+
+        `monitor(job_id)` gives where a simulation streams its run (see JobSpec.monitor)."""
+        job = Job(
+            model_id=model_id,
+            revision_id=revision.id,
+            kind=kind,
+            params=params,
+            state="queued",
+            progress=0.0,
+            message="queued",
+            created_by=user.id if user else None,
+        )
+        session.add(job)
+        session.commit()
+        spec = JobSpec(
+            job_id=job.id,
+            kind=kind,
+            params=params,
+            document=revision.document,
+            revision_hash=revision.content_hash,
+            other_document=other.document if other else None,
+            other_revision_hash=other.content_hash if other else None,
+            monitor=monitor(job.id) if monitor else None,
+        )
+        self._submitted.add(job.id)
+        try:
+            future = self.executor.submit(spec)
+        except Exception as exc:  # the executor is down (say, the Dask scheduler went away)
+            logger.exception("could not submit job %s", job.id)
+            future = Future()
+            future.set_exception(JobFailed(f"could not start the job: {exc}"))
+        future.add_done_callback(lambda done, job_id=job.id: self._writes.put(("done", job_id, done)))
+        return job
+
+    # --- the writer thread ------------------------------------------------------------------------
+
+    def _on_progress(self, job_id: int, fraction: float, message: str) -> None:
+        self._writes.put(("progress", job_id, fraction, message))
+
+    def _write_loop(self) -> None:
+        while True:
+            item = self._writes.get()
+            if item is None:
+                return
+            try:
+                if item[0] == "progress":
+                    self._write_progress(*item[1:])
+                else:
+                    self._write_outcome(*item[1:])
+            except Exception:
+                logger.exception("could not record %s of job %s", item[0], item[1])
+
+    def _write_progress(self, job_id: int, fraction: float, message: str) -> None:
+        with self.db.begin() as session:
+            job = session.get(Job, job_id)
+            if job is None or job.state not in UNFINISHED:
+                return
+            if job.state == "queued":
+                job.state, job.started_at = "running", utcnow()
+            job.progress, job.message = fraction, message[:2000]
+            event = snapshot(job)
+        self.events.publish(job_id, event)
+
+    def _write_outcome(self, job_id: int, future: Future) -> None:
+        outcome: JobOutcome | None = None
+        error: str | None = None
+        partial: dict[str, Any] | None = None
+        try:
+            outcome = future.result()
+        except JobFailed as exc:
+            error, partial = exc.reason, exc.result
+        except CancelledError:
+            error = STOPPED
+        except BrokenProcessPool:
+            error = "the worker process running the job died"
+        except Exception as exc:
+            logger.exception("job %s raised", job_id)
+            error = f"the job raised {type(exc).__name__}: {exc}"
+        with self.db.begin() as session:
+            job = session.get(Job, job_id)
+            if job is None or job.state not in UNFINISHED:
+                return
+            if job.started_at is None:
+                job.started_at = utcnow()
+            if outcome is not None:
+                for file in outcome.files:
+                    store_blob(session, file.data, name=file.name, media_type=file.media_type, job_id=job_id)
+                job.state, job.progress, job.result = "succeeded", 1.0, outcome.result
+                job.message = f"{job.kind} succeeded, {len(outcome.files)} files"
+            else:
+                job.state, job.error, job.result, job.message = "failed", error, partial, error
+            job.finished_at = utcnow()
+            event = snapshot(job)
+        self._submitted.discard(job_id)
+        self.events.publish(job_id, event)

@@ -1,0 +1,148 @@
+"""Simulation jobs: a shipped scenario run by sim/engine.py with the model's generated controllers,
+optionally streamed live to the service's monitoring hub while it runs.
+
+The engine takes a controller factory; making controllers out of a model document is the
+simulator's and the code generator's business (generated Python module, compiled C++). Until that
+loader exists in this build the job fails with NOT_AVAILABLE and names what is missing.
+"""
+
+from __future__ import annotations
+
+import json
+import tempfile
+from pathlib import Path
+from typing import Any
+
+from backend.jobs.spec import NOT_AVAILABLE, JobFailed, JobFile, JobOutcome, JobSpec, Progress
+
+# Frames per monitoring message while a job runs faster than real time.
+STREAM_BATCH = 5
+
+
+def _engine(spec: JobSpec, document: dict[str, Any], revision_hash: str, seed: int | None, folder: Path):
+    """The engine of the shipped scenario `params.scenario` with the job's model on team
+    `params.team` (default the first team), written to `folder` so the simulator loads it as a file."""
+    try:
+        from sim.controllers import controller_factory
+        from sim.document import ScenarioError
+        from sim.engine import Engine
+        from sim.scenario import load_scenario, scenario_path
+    except ImportError as exc:
+        raise JobFailed(f"{NOT_AVAILABLE}: the simulator ({exc})") from None
+    overrides: dict[str, Any] = {}
+    if spec.params.get("seconds") is not None:
+        overrides["seconds"] = spec.params["seconds"]
+    if seed is not None:
+        overrides["seed"] = seed
+    path = scenario_path(spec.params.get("scenario", "penalty"))
+    if not path.is_file():
+        raise JobFailed(f"no shipped scenario {spec.params.get('scenario')!r}")
+    try:
+        scenario, field = load_scenario(path, overrides)
+        team = int(spec.params.get("team") or 0)
+        if not 0 <= team < len(scenario.teams):
+            raise JobFailed(f"params.team: the scenario has {len(scenario.teams)} teams")
+        folder.mkdir(parents=True, exist_ok=True)
+        model_file = folder / f"model-{revision_hash[:12] or 'draft'}.json"
+        model_file.write_text(json.dumps(document), encoding="utf-8")
+        scenario.teams[team].model = str(model_file)
+        for robot in scenario.teams[team].robots:
+            robot.model = None
+        factory = controller_factory(scenario, path, spec.params.get("controller"))
+        return Engine(scenario, field, factory, trace_path=folder / f"trace-{seed}.npz")
+    except ScenarioError as exc:
+        text = str(exc)
+        if "not available" in text:
+            raise JobFailed(f"{NOT_AVAILABLE}: {text}") from None
+        raise JobFailed(f"the scenario cannot run: {text}") from None
+
+
+def describe(engine) -> dict[str, Any]:
+    """The monitor description of a run (the first message of a monitoring stream)."""
+    return {
+        "cycle": engine.dt,
+        "robots": [
+            {
+                "name": f"{engine.scenario.teams[t].name}-{i}",
+                "team": engine.scenario.teams[t].name,
+                "monitor": getattr(ctrl, "monitor", None) or {"states": []},
+                "width": len(ctrl.trace()),
+            }
+            for (t, i, _), ctrl in zip(engine.robots, engine.controllers, strict=True)
+        ],
+    }
+
+
+def run_engine(engine, progress: Progress, source=None) -> Any:
+    """Step `engine` to the end, reporting progress and pushing every cycle to `source`
+    (a backend.monitoring.source.MonitorSource) if given."""
+    if source is None:
+        return engine.run(lambda k, n: progress(k / max(n, 1), f"cycle {k} of {n}"))
+    source.describe(describe(engine))
+    writer, batch = engine.writer, []
+    total = max(engine.total_cycles, 1)
+    while engine.step():
+        k = writer.count - 1
+        states = [
+            None if not a else row[:w].tolist()
+            for row, a, w in zip(writer.states[k], writer.active[k], writer.width, strict=True)
+        ]
+        batch.append({"cycle": k, "time": float(writer.time[k]), "states": states})
+        if len(batch) >= STREAM_BATCH:
+            source.frames(batch)
+            batch = []
+        if engine.cycle % 50 == 0:
+            progress(engine.cycle / total, f"cycle {engine.cycle} of {engine.total_cycles}")
+    if batch:
+        source.frames(batch)
+    return engine.run()  # already finished: collects the metrics and saves the trace
+
+
+def simulate(spec: JobSpec, progress: Progress) -> JobOutcome:
+    with tempfile.TemporaryDirectory(prefix="dd-sim-") as folder:
+        engine = _engine(spec, spec.document, spec.revision_hash, spec.params.get("seed"), Path(folder))
+        source = None
+        if spec.monitor:
+            from backend.monitoring.source import MonitorSource
+
+            source = MonitorSource(spec.monitor["url"], key=spec.monitor.get("key"))
+        try:
+            result = run_engine(engine, progress, source)
+        finally:
+            if source is not None:
+                source.close()
+        files = [
+            JobFile(
+                "metrics.json", json.dumps(result.metrics, indent=2, default=str).encode(), "application/json"
+            )
+        ]
+        if result.trace_path is not None and result.trace_path.exists():
+            files.append(JobFile("trace.npz", result.trace_path.read_bytes(), "application/zip"))
+    if result.fault is not None:
+        raise JobFailed(f"the simulation stopped: {result.fault}", result.metrics)
+    return JobOutcome(result.metrics, files)
+
+
+def benchmark(spec: JobSpec, progress: Progress) -> JobOutcome:
+    """Both revisions over the same seeds; the metric summaries side by side."""
+    if spec.other_document is None:
+        raise JobFailed("a benchmark needs the revision to compare with (params.against)")
+    seeds = list(range(int(spec.params.get("seeds", 5))))
+    runs: dict[str, list[dict]] = {"revision": [], "against": []}
+    sides = [
+        ("revision", spec.document, spec.revision_hash),
+        ("against", spec.other_document, spec.other_revision_hash),
+    ]
+    done, total = 0, 2 * len(seeds)
+    with tempfile.TemporaryDirectory(prefix="dd-bench-") as folder:
+        for label, document, revision_hash in sides:
+            for seed in seeds:
+                engine = _engine(spec, document, revision_hash or "", seed, Path(folder) / label)
+                runs[label].append(engine.run().metrics)
+                done += 1
+                progress(done / total, f"{label} seed {seed} done")
+    result = {"seeds": seeds, "runs": runs}
+    return JobOutcome(
+        result,
+        [JobFile("benchmark.json", json.dumps(result, indent=2, default=str).encode(), "application/json")],
+    )

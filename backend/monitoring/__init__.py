@@ -1,0 +1,7 @@
+"""Monitoring: live runs (a simulation job, a simulation started from the command line, a robot
+program) fanned out to dashboard clients over websockets.
+
+- `frames.py`: the wire format of a monitoring stream, in and out (documented there).
+- `hub.py`: `RunHub`, the live runs, and `Subscriber`, one client's bounded queue (back-pressure).
+- `source.py`: `MonitorSource`, a small blocking client that pushes a stream to `/ws/ingest/{name}`.
+"""

@@ -1,0 +1,204 @@
+"""Jobs through a real server: lifecycle with artifacts, progress on /ws/jobs, roles, parameters,
+a restart failing what a previous server left behind, a stop failing what is still running."""
+
+from __future__ import annotations
+
+import hashlib
+import io
+import json
+import zipfile
+
+import pytest
+import yaml
+from websockets.sync.client import connect
+
+from backend.jobs.service import STOPPED
+from backend.jobs.spec import RESTARTED
+from backend.models import Job
+from codegen.synthetic import synthetic_model
+from tests.backend.conftest import examples_dir
+from tests.backend.live_server import LiveServer, token_for, wait_for
+
+ORDER = {"queued": 0, "running": 1, "succeeded": 2, "failed": 2}
+
+
+def goalkeeper() -> dict:
+    return yaml.safe_load((examples_dir() / "goalkeeper.yaml").read_text())
+
+
+@pytest.fixture
+def server(app):
+    with LiveServer(app) as live:
+        yield live
+
+
+@pytest.fixture
+def owner(server, db):
+    with server.client(token_for(db, "olga", admin=False)) as client:
+        yield client
+
+
+def create_model(client, document: dict, name: str = "keeper") -> dict:
+    response = client.post("/api/models", json={"name": name, "document": document})
+    assert response.status_code == 201, response.text
+    return response.json()
+
+
+def auth(client) -> dict[str, str]:
+    """The client's Authorization header alone (httpx's defaults include Connection: keep-alive)."""
+    return {"Authorization": client.headers["authorization"]}
+
+
+def finished(client, job_id: int) -> dict:
+    def done():
+        job = client.get(f"/api/jobs/{job_id}").json()
+        return job if job["state"] in ("succeeded", "failed") else None
+
+    return wait_for(done, timeout=60)
+
+
+def test_check_job_runs_in_the_background_and_its_files_download(server, owner):
+    model = create_model(owner, synthetic_model(1000), name="big")
+    created = owner.post(f"/api/models/{model['id']}/jobs", json={"kind": "check"})
+    assert created.status_code == 202, created.text
+    job = created.json()
+    assert job["state"] == "queued" and job["revision_id"] == model["head"] and job["artifacts"] == []
+
+    # Progress events until the job is done: states only move forward, progress never goes back.
+    events = []
+    with connect(f"{server.ws}/ws/jobs/{job['id']}", additional_headers=auth(owner)) as ws:
+        while not events or events[-1]["state"] not in ("succeeded", "failed"):
+            events.append(json.loads(ws.recv(timeout=60)))
+    states = [e["state"] for e in events]
+    assert states[-1] == "succeeded", events
+    assert "running" in states, events  # the check of 1,000 processors takes about a second
+    assert [ORDER[s] for s in states] == sorted(ORDER[s] for s in states)
+    progress = [e["progress"] for e in events]
+    assert progress == sorted(progress) and progress[-1] == 1.0
+
+    done = owner.get(f"/api/jobs/{job['id']}").json()
+    assert done["state"] == "succeeded" and done["error"] is None
+    assert done["started_at"] <= done["finished_at"]
+    assert done["result"]["ok"] is True and done["result"]["processors_scheduled"] >= 1000
+    [artifact] = done["artifacts"]
+    assert artifact["name"] == "check.json" and artifact["media_type"] == "application/json"
+
+    download = owner.get(artifact["url"])
+    assert download.status_code == 200
+    assert hashlib.sha256(download.content).hexdigest() == artifact["sha256"]
+    answer = json.loads(download.content)
+    assert answer["ok"] is True and len(answer["schedule"]) == done["result"]["processors_scheduled"]
+
+    archive = owner.get(f"/api/jobs/{job['id']}/artifacts.zip")
+    assert archive.status_code == 200 and archive.headers["content-type"] == "application/zip"
+    with zipfile.ZipFile(io.BytesIO(archive.content)) as zipped:
+        assert zipped.namelist() == ["check.json"]
+        assert zipped.read("check.json") == download.content
+
+    listed = owner.get(f"/api/models/{model['id']}/jobs").json()
+    assert [j["id"] for j in listed] == [job["id"]]
+
+
+def test_generate_job_stores_every_generated_file(server, owner):
+    model = create_model(owner, goalkeeper())
+    job = owner.post(
+        f"/api/models/{model['id']}/jobs", json={"kind": "generate", "params": {"targets": ["monitor"]}}
+    )
+    assert job.status_code == 202, job.text
+    done = finished(owner, job.json()["id"])
+    assert done["state"] == "succeeded", done
+    names = [a["name"] for a in done["artifacts"]]
+    assert names == done["result"]["files"] and names
+    monitor = next(a for a in done["artifacts"] if a["name"].endswith(".json"))
+    described = owner.get(monitor["url"]).json()
+    assert described["generated"]["model"] == "goalkeeper"
+
+
+def test_a_model_with_errors_fails_its_generate_job_with_the_diagnostics(server, owner):
+    broken = goalkeeper()
+    broken["processors"][0]["code"] = "phi = atan2(;\n"
+    model = create_model(owner, broken)
+    job = owner.post(f"/api/models/{model['id']}/jobs", json={"kind": "generate"}).json()
+    done = finished(owner, job["id"])
+    assert done["state"] == "failed"
+    assert done["error"].startswith("the model does not pass the checker")
+    assert any(d["processor"] == "goal_line" for d in done["result"]["diagnostics"])
+    assert done["artifacts"] == []
+
+
+def test_a_job_survives_its_client_going_away(server, db, owner):
+    model = create_model(owner, synthetic_model(1000), name="big")
+    token = owner.headers["authorization"].split()[1]
+    with server.client(token) as short_lived:
+        job = short_lived.post(f"/api/models/{model['id']}/jobs", json={"kind": "check"}).json()
+    with connect(f"{server.ws}/ws/jobs/{job['id']}", additional_headers=auth(owner)) as ws:
+        json.loads(ws.recv(timeout=10))  # watch a moment, then hang up
+    with server.client(token) as later:
+        assert finished(later, job["id"])["state"] == "succeeded"
+
+
+def test_roles_editor_creates_viewer_reads_others_see_nothing(server, db, owner):
+    model = create_model(owner, goalkeeper())
+    tokens = {name: token_for(db, name) for name in ("eddie", "vera", "nobody")}
+    for name, role in (("eddie", "editor"), ("vera", "viewer")):
+        assert owner.put(f"/api/models/{model['id']}/members/{name}", json={"role": role}).status_code == 200
+    url = f"/api/models/{model['id']}/jobs"
+    with server.client(tokens["vera"]) as viewer, server.client(tokens["eddie"]) as editor:
+        refused = viewer.post(url, json={"kind": "check"})
+        assert refused.status_code == 403 and "viewer" in refused.json()["detail"]
+        job = editor.post(url, json={"kind": "check"})
+        assert job.status_code == 202
+        assert viewer.get(f"/api/jobs/{job.json()['id']}").status_code == 200
+    with server.client(tokens["nobody"]) as stranger, server.client() as anonymous:
+        assert stranger.post(url, json={"kind": "check"}).status_code == 404
+        assert stranger.get(f"/api/jobs/{job.json()['id']}").status_code == 404
+        assert anonymous.get(f"/api/jobs/{job.json()['id']}").status_code == 401
+    finished(owner, job.json()["id"])
+
+
+def test_bad_parameters_are_refused_naming_the_field(server, owner):
+    model = create_model(owner, goalkeeper())
+    url = f"/api/models/{model['id']}/jobs"
+    bad_target = owner.post(url, json={"kind": "generate", "params": {"targets": ["cobol"]}})
+    assert bad_target.status_code == 422
+    assert bad_target.json()["detail"][0]["loc"] == ["body", "params", "targets", 0]
+    unknown = owner.post(url, json={"kind": "simulate", "params": {"scenario": "../../etc/passwd"}})
+    assert unknown.status_code == 422 and unknown.json()["detail"][0]["loc"] == ["body", "params", "scenario"]
+    extra = owner.post(url, json={"kind": "check", "params": {"speed": 11}})
+    assert extra.status_code == 422 and extra.json()["detail"][0]["loc"] == ["body", "params", "speed"]
+    kind = owner.post(url, json={"kind": "dance"})
+    assert kind.status_code == 422 and kind.json()["detail"][0]["loc"] == ["body", "kind"]
+    revision = owner.post(url, json={"kind": "check", "revision": 999999})
+    assert revision.status_code == 404 and revision.json()["detail"][0]["loc"] == ["body", "revision"]
+    against = owner.post(url, json={"kind": "benchmark", "params": {"against": 999999}})
+    assert against.status_code == 404 and against.json()["detail"][0]["loc"] == ["body", "params", "against"]
+    assert owner.get("/api/jobs/999999").status_code == 404
+
+
+def test_a_restart_fails_the_jobs_a_previous_server_left_running(app, db, admin, model):
+    with db.session(write=True) as session:
+        left = [
+            Job(model_id=model["id"], revision_id=model["head"], kind="generate", params={}, state=state)
+            for state in ("queued", "running", "succeeded")
+        ]
+        session.add_all(left)
+        session.commit()
+        ids = [job.id for job in left]
+    with LiveServer(app):  # the startup of a new server process
+        pass
+    with db.session() as session:
+        rows = {job.id: job for job in session.query(Job).filter(Job.id.in_(ids))}
+    queued, running, succeeded = (rows[i] for i in ids)
+    for job in (queued, running):
+        assert job.state == "failed" and job.error == RESTARTED and job.finished_at is not None
+    assert succeeded.state == "succeeded" and succeeded.error is None
+
+
+def test_stopping_the_server_fails_the_jobs_it_was_running(app, db):
+    with LiveServer(app) as server, server.client(token_for(db, "olga")) as owner:
+        model = create_model(owner, synthetic_model(3000), name="huge")
+        job = owner.post(f"/api/models/{model['id']}/jobs", json={"kind": "check"}).json()
+        wait_for(lambda: owner.get(f"/api/jobs/{job['id']}").json()["state"] == "running")
+    with db.session() as session:
+        row = session.get(Job, job["id"])
+        assert row.state == "failed" and row.error == STOPPED
