@@ -88,7 +88,7 @@ def test_live_view_builds_the_scene_and_moves_it(server):
     rays = scene.get_handle_by_name("/rays")
     assert rays.visible and rays.points.shape == (view.engine.platform.laser_beams, 2, 3)
     lengths = np.linalg.norm(rays.points[:, 1, :2] - rays.points[:, 0, :2], axis=1)
-    assert 0 < lengths.min() and lengths.max() <= view.engine.platform.laser_max + 1e-9
+    assert lengths.min() > 0 and lengths.max() <= view.engine.platform.laser_max + 1e-9
 
     view.reset()
     assert view.engine.cycle == 0
