@@ -7,7 +7,7 @@ from dataclasses import replace
 
 from backend.core.config import Settings
 from backend.core.db import Database, upgrade
-from backend.crud.users import count_users
+from backend.crud.users import has_users
 from backend.seed import seed
 
 FIRST_USER_HINT = """\
@@ -40,8 +40,8 @@ def prepare(settings: Settings) -> tuple[Database, bool]:
             print(f"added example models: {', '.join(report.models)}")
         for note in report.skipped:
             print(f"skipped {note}")
-        has_users = count_users(session) > 0
-    return db, has_users
+        any_user = has_users(session)
+    return db, any_user
 
 
 def run(args: argparse.Namespace) -> int:

@@ -29,8 +29,8 @@ def create_user(session: Session, name: str, password: str, *, is_admin: bool = 
     return user
 
 
-def count_users(session: Session) -> int:
-    return len(session.scalars(select(User.id).limit(1)).all())
+def has_users(session: Session) -> bool:
+    return session.scalar(select(User.id).limit(1)) is not None
 
 
 def authenticate(session: Session, name: str, password: str) -> User | None:
