@@ -78,35 +78,48 @@ BUILDERS: dict[str, Callable[[Any], type]] = {"python": python_class, "cpp": cpp
 
 
 def with_monitor(cls: type) -> type:
-    """The generated class with the engine's `monitor` attribute (its MONITOR), as a subclass so
-    that the per-cycle calls stay direct method calls."""
+    """The generated class with the engine's `monitor` attribute, as a subclass so that the
+    per-cycle calls stay direct method calls.
+
+    The monitor has one entry per element of the trace vector under "states" (an array state
+    `laser` of 181 floats gives "laser[0]" .. "laser[180]"), so that a fault names the state
+    by its index, and the generated MONITOR unchanged under "layout"."""
     if hasattr(cls, "monitor"):
         return cls
-    return type(cls.__name__, (cls,), {"monitor": getattr(cls, "MONITOR", None)})
+    layout = getattr(cls, "MONITOR", None)
+    return type(cls.__name__, (cls,), {"__slots__": (), "monitor": expand_monitor(layout, cls)})
+
+
+def expand_monitor(layout, cls) -> dict | None:
+    if not isinstance(layout, list):
+        return layout
+    ends = [entry["offset"] for entry in layout[1:]] + [getattr(cls, "TRACE_SIZE", len(layout))]
+    states = []
+    for entry, end in zip(layout, ends, strict=True):
+        size = end - entry["offset"]
+        names = [entry["name"]] if size == 1 else [f"{entry['name']}[{k}]" for k in range(size)]
+        states += [
+            {"name": name, "class": entry.get("class"), "offset": entry["offset"] + k}
+            for k, name in enumerate(names)
+        ]
+    return {"states": states, "layout": layout}
 
 
 def instantiate(cls: type, parameters: Mapping[str, float]) -> Controller:
-    """One controller with parameter overrides, whatever way the generated class takes them:
-    a `parameters` keyword, keyword arguments, `set_parameter(name, value)` or attributes."""
+    """One controller with parameter overrides: the generated class takes them as its first
+    argument (`Controller({"H": 3.0})`); classes without that get `set_param` calls."""
     if not parameters:
         return cls()
     try:
-        signature = inspect.signature(cls)
-        names = signature.parameters
+        names = inspect.signature(cls).parameters
     except (TypeError, ValueError):
         names = {}
-    if "parameters" in names:
-        return cls(parameters=dict(parameters))
-    if any(p.kind is inspect.Parameter.VAR_KEYWORD for p in names.values()) or all(
-        k in names for k in parameters
-    ):
-        return cls(**parameters)
+    for keyword in ("params", "parameters"):
+        if keyword in names:
+            return cls(**{keyword: dict(parameters)})
     ctrl = cls()
     for name, value in parameters.items():
-        if hasattr(ctrl, "set_parameter"):
-            ctrl.set_parameter(name, value)
-        else:
-            setattr(ctrl, name, value)
+        ctrl.set_param(name, value)
     return ctrl
 
 

@@ -118,3 +118,13 @@ def test_replay_view_follows_the_time_slider(server, tmp_path):
     view.tick(1.0)  # a second of wall clock at speed 1 runs to the end and stops
     assert int(view.slider.value) == 49 and not view.playing
     np.testing.assert_allclose(np.array(robot.position)[:2], view.trace["poses"][49, 0, :2])
+
+
+def test_generated_keeper_gets_a_bar_per_activation(server):
+    pytest.importorskip("codegen.targets.python", reason="no Python target yet")
+    view = LiveView(server, live_engine(PENALTY))
+    names = [name for name, _ in view.team_scene.slots[0]]
+    assert {"a_keep", "a_avoid", "a_home"} <= set(names)
+    view.advance(30)
+    bar = server.scene.get_handle_by_name("/bars/0/a_keep")
+    assert bar is not None and bar.dimensions[2] > 0.001  # keep goal is active in the settle phase
