@@ -7,7 +7,8 @@ import math
 
 
 def wrap_angle(a: float) -> float:
-    return math.remainder(a, 2.0 * math.pi)
+    # C's remainder(+-inf, y) is NaN where math.remainder raises.
+    return math.remainder(a, 2.0 * math.pi) if not math.isinf(a) else math.nan
 
 
 def deadband(x: float, d: float) -> float:

@@ -26,7 +26,7 @@ from codegen.targets import GeneratedFile
 from codegen.targets.python.printer import PythonPrinter, float_literal, ident, literal, zero
 from codegen.types import Type
 
-__all__ = ["load_controller", "module_name", "render"]
+__all__ = ["load_controller", "module_name", "monitor_table", "render"]
 
 _env = Environment(
     loader=PackageLoader("codegen.targets.python", "templates"),
@@ -100,6 +100,26 @@ def _uses_extensions(program: ir.Program) -> bool:
         return False
 
     return any(walk(p.body) for p in program.processors)
+
+
+def monitor_table(program: ir.Program) -> list[dict]:
+    """Every trace slot: name, class, type, unit, range, processor, offset (JSON-able)."""
+    by_name = {s.name: s for s in program.states}
+    monitor = []
+    for slot in program.trace_layout():
+        s = by_name.get(slot.name)
+        monitor.append(
+            {
+                "name": slot.name,
+                "class": slot.cls,
+                "type": str(slot.type),
+                "unit": s.unit if s else None,
+                "range": list(s.range) if s and s.range else None,
+                "processor": slot.processor,
+                "offset": slot.offset,
+            }
+        )
+    return monitor
 
 
 def render(program: ir.Program) -> list[GeneratedFile]:
@@ -194,21 +214,7 @@ def render(program: ir.Program) -> list[GeneratedFile]:
     trace = [_trace_item(attr[s.name], s.type) for s in program.states]
     trace += [_trace_item(statics[(st.processor, st.name)], st.type) for st in program.statics]
     layout = program.trace_layout()
-    by_name = {s.name: s for s in program.states}
-    monitor = []
-    for slot in layout:
-        s = by_name.get(slot.name)
-        monitor.append(
-            {
-                "name": slot.name,
-                "class": slot.cls,
-                "type": str(slot.type),
-                "unit": s.unit if s else None,
-                "range": list(s.range) if s and s.range else None,
-                "processor": slot.processor,
-                "offset": slot.offset,
-            }
-        )
+    monitor = monitor_table(program)
     ext = _extensions(program) if _uses_extensions(program) else []
     context = {
         "header": header_lines(program),

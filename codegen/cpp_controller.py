@@ -1,0 +1,193 @@
+"""The compiled C++ model behind the Python controller API, through its C ABI and ctypes.
+
+`load_cpp_controller(program)` compiles the model once (cached) and returns a class with the same
+interface as the generated Python `Controller`: `(params)`, `reset()`, `step(sensors, mates)`,
+`get`/`set`, `set_param`/`params`, `public()`, `trace()`, `MONITOR`, `cycle_count`.
+"""
+
+from __future__ import annotations
+
+import ctypes
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+from codegen import ir
+from codegen.compile import build_library
+from codegen.document import StateClass
+from codegen.targets.python import monitor_table
+
+_D = ctypes.c_double
+_PD = ctypes.POINTER(ctypes.c_double)
+_SIGNATURES = {
+    "ddc_create": ([], ctypes.c_void_p),
+    "ddc_destroy": ([ctypes.c_void_p], None),
+    "ddc_reset": ([ctypes.c_void_p], None),
+    "ddc_step": ([ctypes.c_void_p], None),
+    "ddc_step_n": ([ctypes.c_void_p, ctypes.c_long], None),
+    "ddc_cycle_count": ([ctypes.c_void_p], ctypes.c_ulonglong),
+    "ddc_slot": ([ctypes.c_char_p], ctypes.c_int),
+    "ddc_slot_count": ([], ctypes.c_int),
+    "ddc_slot_name": ([ctypes.c_int], ctypes.c_char_p),
+    "ddc_slot_size": ([ctypes.c_int], ctypes.c_int),
+    "ddc_get": ([ctypes.c_void_p, ctypes.c_int, _PD, ctypes.c_int], ctypes.c_int),
+    "ddc_set": ([ctypes.c_void_p, ctypes.c_int, _PD, ctypes.c_int], ctypes.c_int),
+    "ddc_trace": ([ctypes.c_void_p, _PD, ctypes.c_int], ctypes.c_int),
+    "ddc_trace_size": ([], ctypes.c_int),
+    "ddc_param": ([ctypes.c_char_p], ctypes.c_int),
+    "ddc_get_param": ([ctypes.c_void_p, ctypes.c_int], _D),
+    "ddc_set_param": ([ctypes.c_void_p, ctypes.c_int, _D], ctypes.c_int),
+    "ddc_set_mates": ([ctypes.c_void_p, ctypes.c_int, _PD, ctypes.c_int], ctypes.c_int),
+    "ddc_public_values": ([ctypes.c_void_p, _PD, ctypes.c_int], ctypes.c_int),
+    "ddc_get_actuators": ([ctypes.c_void_p, _PD, ctypes.c_int], ctypes.c_int),
+}
+
+
+def open_library(path: Path) -> ctypes.CDLL:
+    """The shared library with the argument and result types of every `ddc_` function set."""
+    lib = ctypes.CDLL(str(path))
+    for name, (args, result) in _SIGNATURES.items():
+        f = getattr(lib, name)
+        f.argtypes = args
+        f.restype = result
+    return lib
+
+
+def _flat(value) -> list[float]:
+    if isinstance(value, Sequence) or (hasattr(value, "__len__") and not isinstance(value, str | bytes)):
+        out: list[float] = []
+        for v in value:
+            out += _flat(v)
+        return out
+    return [float(value)]
+
+
+def _unflat(values: list[float], dims: tuple[int, ...], base: str):
+    conv = {"float": float, "int": int, "bool": bool}[base]
+    if not dims:
+        return conv(values[0])
+    step = len(values) // dims[0]
+    if len(dims) == 1:
+        return [conv(v) for v in values]
+    return [_unflat(values[i * step : (i + 1) * step], dims[1:], base) for i in range(dims[0])]
+
+
+class CppController:
+    """Base class; `load_cpp_controller` makes a subclass bound to one compiled model."""
+
+    _lib: ctypes.CDLL
+    _program: ir.Program
+    MONITOR: list[dict]
+
+    def __init__(self, params: Mapping | None = None):
+        self._h = self._lib.ddc_create()
+        if not self._h:
+            raise MemoryError("ddc_create failed")
+        self._trace = (_D * self.TRACE_SIZE)()
+        self._act = (_D * max(1, len(self.ACTUATORS)))()
+        for name, value in (params or {}).items():
+            self.set_param(name, value)
+
+    def __del__(self):
+        h = getattr(self, "_h", None)
+        if h:
+            self._lib.ddc_destroy(h)
+            self._h = None
+
+    def reset(self) -> None:
+        self._lib.ddc_reset(self._h)
+
+    @property
+    def cycle_count(self) -> int:
+        return self._lib.ddc_cycle_count(self._h)
+
+    def _put(self, slot: int, value) -> None:
+        flat = _flat(value)
+        n = self._SIZES[slot]
+        flat = (flat + [0.0] * n)[:n]
+        if self._lib.ddc_set(self._h, slot, (_D * n)(*flat), n) != 0:
+            raise ValueError(f"cannot set slot {slot}")
+
+    def step(self, sensors: Mapping, mates: Mapping | None = None) -> dict[str, float]:
+        lib, h = self._lib, self._h
+        for name, value in sensors.items():
+            slot = self._SENSOR_SLOTS.get(name)
+            if slot is not None:
+                self._put(slot, value)
+        for i, name in enumerate(self.PUBLIC):
+            values = [] if mates is None else list(mates.get(name) or ())
+            flat = [float(v) for v in values]
+            lib.ddc_set_mates(h, i, (_D * max(1, len(flat)))(*flat), len(flat))
+        lib.ddc_step(h)
+        lib.ddc_get_actuators(h, self._act, len(self._act))
+        return {name: self._act[i] for i, name in enumerate(self.ACTUATORS)}
+
+    def get(self, name: str):
+        slot = self._SLOTS[name]
+        n = self._SIZES[slot]
+        buf = (_D * n)()
+        self._lib.ddc_get(self._h, slot, buf, n)
+        base, dims = self._TYPES[slot]
+        return _unflat(list(buf), dims, base)
+
+    def set(self, name: str, value) -> None:
+        self._put(self._SLOTS[name], value)
+
+    @property
+    def params(self) -> dict:
+        out = {}
+        for name, (i, base) in self._PARAMS.items():
+            v = self._lib.ddc_get_param(self._h, i)
+            out[name] = {"float": float, "int": int, "bool": bool}[base](v)
+        return out
+
+    def set_param(self, name: str, value) -> None:
+        i, _ = self._PARAMS[name]
+        self._lib.ddc_set_param(self._h, i, float(value))
+
+    def public(self) -> dict:
+        n = len(self.PUBLIC)
+        buf = (_D * max(1, n))()
+        self._lib.ddc_public_values(self._h, buf, n)
+        return {name: _unflat([buf[i]], (), self._PUBLIC_TYPES[i]) for i, name in enumerate(self.PUBLIC)}
+
+    def trace(self) -> list[float]:
+        self._lib.ddc_trace(self._h, self._trace, self.TRACE_SIZE)
+        return self._trace[:]
+
+    def step_n(self, n: int) -> None:
+        """n cycles inside C++ without new inputs (for timing the step itself)."""
+        self._lib.ddc_step_n(self._h, n)
+
+
+def controller_class(program: ir.Program, library: Path) -> type[CppController]:
+    """A CppController subclass for `program` compiled into `library`."""
+    lib = open_library(library)
+    layout = program.trace_layout()
+    slots = {t.name: i for i, t in enumerate(layout)}
+    sensors = {s.name for s in program.states_of(StateClass.SENSOR)}
+    attrs = {
+        "_lib": lib,
+        "_program": program,
+        "MODEL": program.name,
+        "REVISION": program.revision,
+        "CYCLE": program.cycle,
+        "TEAM_SIZE": program.team_size,
+        "SENSORS": tuple(s.name for s in program.states_of(StateClass.SENSOR)),
+        "ACTUATORS": tuple(sp.actuator for sp in program.superposition),
+        "PUBLIC": tuple(s.name for s in program.public),
+        "PARAMETERS": {p.name: p.value for p in program.parameters},
+        "TRACE_SIZE": sum(t.type.size for t in layout),
+        "MONITOR": monitor_table(program),
+        "_SLOTS": slots,
+        "_SENSOR_SLOTS": {n: i for n, i in slots.items() if n in sensors},
+        "_SIZES": [t.type.size for t in layout],
+        "_TYPES": [(t.type.base, t.type.dims) for t in layout],
+        "_PARAMS": {p.name: (i, p.type.base) for i, p in enumerate(program.parameters)},
+        "_PUBLIC_TYPES": [s.type.base for s in program.public],
+    }
+    return type(f"{program.name}_cpp", (CppController,), attrs)
+
+
+def load_cpp_controller(program: ir.Program) -> type[CppController]:
+    """Compiles (once, cached) and loads the C++ model; the class has the Python Controller's API."""
+    return controller_class(program, build_library(program).path)
