@@ -17,7 +17,8 @@ def bench_world(seconds: float = 20.0, seed: int = 1) -> dict:
     """Microseconds per 20 ms cycle for physics and for all sensors of the 4 vs 4 match.
 
     The robots follow a fixed script (curves, kicks) so that walls, robots and ball collide as
-    in play. Example: bench_world(10) -> {"cycles": 500, "physics_us": ..., "sensors_us": ...}.
+    in play. Times are CPU time of this process (a shared machine's waiting is not counted);
+    `wall_total_us` is the elapsed time. Example: bench_world(10) -> {"cycles": 500, ...}.
     """
     scenario, _ = load_scenario(scenario_path("match-4v4"))
     field, platform = load_field(scenario.field), load_platform()
@@ -31,20 +32,22 @@ def bench_world(seconds: float = 20.0, seed: int = 1) -> dict:
     phase = np.arange(n) * 0.7
     physics = reading = dicts = 0.0
     command = np.zeros((n, 3))
+    wall = time.perf_counter()
     for k in range(cycles):
         t = k * scenario.cycle
-        start = time.perf_counter()
-        frame = sensors.read()
-        middle = time.perf_counter()
-        frame.robots()
-        end = time.perf_counter()
         command[:, 0] = 1.5 * np.cos(0.3 * t + phase)
         command[:, 1] = 2.0 * np.sin(0.5 * t + phase)
         command[:, 2] = (k + np.arange(n)) % 50 < 2
+        start = time.process_time()
+        frame = sensors.read()
+        middle = time.process_time()
+        frame.robots()
+        end = time.process_time()
         world.step(command)
-        physics += time.perf_counter() - end
+        physics += time.process_time() - end
         reading += middle - start
         dicts += end - middle
+    wall = time.perf_counter() - wall
     per = 1e6 / cycles
     total = (physics + reading + dicts) * per
     return {
@@ -55,6 +58,7 @@ def bench_world(seconds: float = 20.0, seed: int = 1) -> dict:
         "sensors_us": reading * per,
         "sensor_dicts_us": dicts * per,
         "total_us": total,
+        "wall_total_us": wall * per,
         "realtime_factor": scenario.cycle * 1e6 / total if total > 0 else math.inf,
     }
 

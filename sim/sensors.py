@@ -80,6 +80,11 @@ class Sensors:
         self._targets[:, :, 2] = goal_xy[1].T
         self._not_self = ~np.eye(n, dtype=bool)
         self._odo_start = world.start_pose.copy()
+        self._odo_cos, self._odo_sin = np.cos(self._odo_start[:, 2]), np.sin(self._odo_start[:, 2])
+        self._circle_buffer = np.zeros((len(world.posts) + n + 1, 3))
+        self._circle_buffer[: len(world.posts)] = world.posts
+        self._circle_buffer[len(world.posts) :, 2] = world.radius
+        self._circle_buffer[-1, 2] = world.physics.radius
         self._odo_error = np.zeros((n, 3))
         self._odo_last = world.pose.copy()
         self._odo_scale = np.zeros(n)
@@ -93,29 +98,33 @@ class Sensors:
         self._odo_start[idx] = self.world.pose[idx]
         self._odo_last[idx] = self.world.pose[idx]
         self._odo_error[idx] = 0.0
+        self._odo_cos, self._odo_sin = np.cos(self._odo_start[:, 2]), np.sin(self._odo_start[:, 2])
 
     def read(self) -> SensorFrame:
-        w = self.world
+        w, p = self.world, self.world.platform
         out: dict[str, np.ndarray] = {}
-        out["laser"], out["ir"] = self._ranges()
-        self._vision(out)
-        self._odometry(out)
+        noise = None
+        if self.rng is not None:
+            # All Gaussian noise of the cycle in one window: laser, infrared, vision (8), odometry (3).
+            noise = self.gauss.normal(1.0, (w.n, p.laser_beams + len(p.ir_mounts) + 11))
+        out["laser"], out["ir"] = self._ranges(noise)
+        self._vision(out, None if noise is None else noise[:, -11:-3])
+        self._odometry(out, None if noise is None else noise[:, -3:])
         out["bumper"] = w.bumper.copy()
         out["robot_id"] = self.robot_id
         return SensorFrame({name: out[name] for name in self.names}, self.kinds)
 
     def _circles(self) -> np.ndarray:
-        w = self.world
-        robots = w.pose[w.active, :2]
-        return np.concatenate(
-            [
-                w.posts,
-                np.column_stack([robots, np.full(len(robots), w.radius)]),
-                [[w.ball[0], w.ball[1], w.physics.radius]],
-            ]
-        )
+        """Posts, active robots and the ball as circles (x, y, r)."""
+        w, buf = self.world, self._circle_buffer
+        posts = len(w.posts)
+        buf[posts : posts + w.n, :2] = w.pose[:, :2]
+        buf[-1, :2] = w.ball[:2]
+        if w.active.all():
+            return buf
+        return buf[np.concatenate([np.ones(posts, bool), w.active, [True]])]
 
-    def _ranges(self) -> tuple[np.ndarray, np.ndarray]:
+    def _ranges(self, noise: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
         w, p = self.world, self.world.platform
         x, y = w.pose[:, 0:1], w.pose[:, 1:2]
         c, s = np.cos(w.pose[:, 2:3]), np.sin(w.pose[:, 2:3])
@@ -143,13 +152,11 @@ class Sensors:
             circles,
             p.ir_range[1],
         )
-        if self.rng is not None:
-            if p.laser_noise > 0:
-                echo = laser < p.laser_max
-                laser = np.where(echo, laser + self.gauss.normal(p.laser_noise, laser.shape), laser)
-            if p.ir_noise > 0:
-                echo = ir < p.ir_range[1]
-                ir = np.where(echo, ir + self.gauss.normal(p.ir_noise, ir.shape), ir)
+        if noise is not None:
+            beams = p.laser_beams
+            # No noise on "no echo": it stays exactly the maximum range.
+            laser = np.where(laser < p.laser_max, laser + p.laser_noise * noise[:, :beams], laser)
+            ir = np.where(ir < p.ir_range[1], ir + p.ir_noise * noise[:, beams : beams + len(ir[0])], ir)
         # (np.minimum/np.maximum: np.clip's Python wrapper costs more than the arithmetic here)
         np.minimum(np.maximum(laser, 0.0, out=laser), p.laser_max, out=laser)
         np.minimum(np.maximum(ir, p.ir_range[0], out=ir), p.ir_range[1], out=ir)
@@ -157,7 +164,7 @@ class Sensors:
         ir[~w.active] = p.ir_range[1]
         return laser, ir
 
-    def _vision(self, out: dict) -> None:
+    def _vision(self, out: dict, noise: np.ndarray | None) -> None:
         w, v = self.world, self.vision
         n = w.n
         x, y, phi = w.pose[:, 0], w.pose[:, 1], w.pose[:, 2]
@@ -180,8 +187,7 @@ class Sensors:
         seen = (np.abs(a) <= v.fov) & (d <= v.max_dist) & w.active[:, None]
         seen[:, 0] &= ~self._ball_hidden()
         seen[:, 3] &= visible[rows, nearest]
-        if self.rng is not None:
-            noise = self.gauss.normal(1.0, (n, 8))
+        if noise is not None:
             a = wrap(a + v.angle_noise * noise[:, :4])
             d = d * (1.0 + v.dist_noise * noise[:, 4:])
             seen &= self.rng.random((n, 4)) >= v.dropout
@@ -204,23 +210,30 @@ class Sensors:
         blocks = (gap < w.radius) & w.active[None, :] & self._not_self
         return blocks.any(axis=1)
 
-    def _odometry(self, out: dict) -> None:
+    def _odometry(self, out: dict, noise: np.ndarray | None) -> None:
         w, o = self.world, self.odometry
         pose = w.pose
-        if self.rng is not None:
-            ds = np.hypot(*(pose[:, :2] - self._odo_last[:, :2]).T)
-            dphi = np.abs(wrap(pose[:, 2] - self._odo_last[:, 2]))
-            step = self.gauss.normal(1.0, (w.n, 3))
-            self._odo_error[:, 0:2] += step[:, 0:2] * (o.position_walk * np.sqrt(ds))[:, None]
-            self._odo_error[:, 2] += step[:, 2] * o.heading_walk * np.sqrt(dphi) + o.heading_per_metre * ds
-        self._odo_last = pose.copy()
         start = self._odo_start
-        c, s = np.cos(start[:, 2]), np.sin(start[:, 2])
         dx, dy = pose[:, 0] - start[:, 0], pose[:, 1] - start[:, 1]
-        scale = 1.0 + self._odo_scale
-        out["odo_x"] = (c * dx + s * dy) * scale + self._odo_error[:, 0]
-        out["odo_y"] = (-s * dx + c * dy) * scale + self._odo_error[:, 1]
-        out["odo_phi"] = wrap(pose[:, 2] - start[:, 2] + self._odo_error[:, 2])
+        c, s = self._odo_cos, self._odo_sin
+        forward, left, turned = c * dx + s * dy, c * dy - s * dx, pose[:, 2] - start[:, 2]
+        if noise is not None:
+            moved = pose - self._odo_last
+            ds = np.sqrt(np.hypot(moved[:, 0], moved[:, 1]))
+            error = self._odo_error
+            error[:, 0:2] += noise[:, 0:2] * (o.position_walk * ds)[:, None]
+            error[:, 2] += (
+                noise[:, 2] * o.heading_walk * np.sqrt(np.abs(wrap(moved[:, 2])))
+                + o.heading_per_metre * ds * ds
+            )
+            self._odo_last = pose.copy()
+            scale = 1.0 + self._odo_scale
+            forward, left, turned = (
+                forward * scale + error[:, 0],
+                left * scale + error[:, 1],
+                turned + error[:, 2],
+            )
+        out["odo_x"], out["odo_y"], out["odo_phi"] = forward, left, wrap(turned)
 
 
 def _kind(type_text: str) -> type:

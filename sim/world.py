@@ -10,11 +10,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sim.contact import StaticCapsules, separate_pairs
 from sim.field import Field
-from sim.geometry import closest_on_segments, segment_normals, sweep_point
+from sim.geometry import segment_normals, sweep_point
 from sim.platform import RobotPlatform
 
 KICK_CONE = math.radians(30.0)  # the kicker hits a ball within +-30 degrees of the heading
+BUMPER_RANGE = 1e-3  # m: the bumper ring reports contact within 1 mm
 
 
 @dataclass(frozen=True)
@@ -78,8 +80,8 @@ class World:
         hi = np.concatenate([hi, self.posts[:, :2] + self.posts[:, 2:3]])
         self._static_lo = lo - ball_physics.radius
         self._static_hi = hi + ball_physics.radius
-        grow = self.radius + 2e-3  # the bumper feels contact within 1 mm
-        self._robot_lo, self._robot_hi = lo - grow, hi + grow
+        self._robot_capsules = StaticCapsules(obstacles, self.radius + 0.1)
+        self._ball_capsules = StaticCapsules(obstacles, ball_physics.radius)
 
     # ----- placing things -----------------------------------------------------------------------
 
@@ -123,62 +125,29 @@ class World:
 
     def _separate_robots(self, iterations: int = 40) -> None:
         """Push robots out of walls, posts and each other until nothing overlaps."""
-        r = self.radius
         idx = np.flatnonzero(self.active)
         self.bumper[:] = False
         if not len(idx):
             return
+        r, touch = self.radius, BUMPER_RANGE
         p = self.pose[idx, :2]
         touching = np.zeros(len(idx), dtype=bool)
+        # Robots near a wall or post now stay the only candidates during this step: the pushes
+        # below move a robot far less than the margin of the box test.
+        rows = np.flatnonzero(self._robot_capsules.near(p))
         for _ in range(iterations):
-            moved = self._push_out_of_static(p, touching)
-            dx = p[:, None, 0] - p[None, :, 0]
-            dy = p[:, None, 1] - p[None, :, 1]
-            d = np.hypot(dx, dy)
-            np.fill_diagonal(d, np.inf)
-            touching |= (d < 2 * r + 1e-3).any(axis=1)
-            pen = 2 * r - d
-            if (pen > 1e-12).any():
-                k = 0.5 * np.maximum(pen, 0.0) / np.maximum(d, 1e-12)
-                p[:, 0] += (k * dx).sum(axis=1)
-                p[:, 1] += (k * dy).sum(axis=1)
-                moved = True
-            if not moved:
+            moved = False
+            if len(rows):
+                q = p[rows]
+                moved, near_static = self._robot_capsules.push_out(q, r, touch)
+                p[rows] = q
+                touching[rows] |= near_static
+            pushed, near_robot = separate_pairs(p, r, touch)
+            touching |= near_robot
+            if not (moved or pushed):
                 break
         self.pose[idx, :2] = p
         self.bumper[idx] = touching
-
-    def _push_out_of_static(self, p: np.ndarray, touching: np.ndarray) -> bool:
-        """Robots at p (changed in place) out of walls and posts; only those near one are looked at."""
-        r = self.radius
-        near = ((p[:, None, :] >= self._robot_lo) & (p[:, None, :] <= self._robot_hi)).all(axis=2).any(axis=1)
-        if not near.any():
-            return False
-        rows = np.flatnonzero(near)
-        q = p[rows]
-        moved = False
-        cx, cy, d = closest_on_segments(q[:, 0], q[:, 1], self.segments)
-        touching[rows] |= (d < r + 1e-3).any(axis=1)
-        pen = r - d
-        if (pen > 1e-12).any():
-            k = np.maximum(pen, 0.0) / np.maximum(d, 1e-12)
-            q[:, 0] += (k * (q[:, 0:1] - cx)).sum(axis=1)
-            q[:, 1] += (k * (q[:, 1:2] - cy)).sum(axis=1)
-            moved = True
-        if len(self.posts):
-            dx = q[:, None, 0] - self.posts[None, :, 0]
-            dy = q[:, None, 1] - self.posts[None, :, 1]
-            d = np.hypot(dx, dy)
-            reach = r + self.posts[:, 2]
-            touching[rows] |= (d < reach + 1e-3).any(axis=1)
-            pen = reach - d
-            if (pen > 1e-12).any():
-                k = np.maximum(pen, 0.0) / np.maximum(d, 1e-12)
-                q[:, 0] += (k * dx).sum(axis=1)
-                q[:, 1] += (k * dy).sum(axis=1)
-                moved = True
-        p[rows] = q
-        return moved
 
     def _kick(self, pressed: np.ndarray) -> None:
         rising = pressed & ~self.kick_held & self.active
@@ -265,17 +234,12 @@ class World:
 
     def _out_of_walls(self, pos: np.ndarray, rb: float) -> np.ndarray:
         """A ball pushed into a wall or post by a robot is put back on the field side."""
-        if not ((pos >= self._static_lo) & (pos <= self._static_hi)).all(axis=1).any():
-            return pos
-        cx, cy, d = closest_on_segments(pos[0:1], pos[1:2], self.segments)
-        for k in np.flatnonzero(d[0] < rb):
-            if d[0, k] > 1e-12:
-                pos = np.array([cx[0, k], cy[0, k]]) + (pos - (cx[0, k], cy[0, k])) / d[0, k] * rb
-        for x, y, r in self.posts:
-            dd = math.hypot(pos[0] - x, pos[1] - y)
-            if 1e-12 < dd < r + rb:
-                pos = np.array([x, y]) + (pos - (x, y)) / dd * (r + rb)
-        return pos
+        p = pos.reshape(1, 2).copy()
+        if self._ball_capsules.near(p)[0]:
+            for _ in range(4):  # a corner may need more than one push
+                if not self._ball_capsules.push_out(p, rb)[0]:
+                    break
+        return p[0]
 
 
 def _bounce(vel: np.ndarray, n: np.ndarray, surface: np.ndarray, restitution: float) -> np.ndarray:

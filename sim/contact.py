@@ -1,0 +1,65 @@
+"""Overlap resolution against the static field (walls, goal walls, posts) and between robots.
+
+Walls and posts are one list of capsules (a segment with a radius; a post is a segment of
+length 0), so that a point is tested against all of them in one numpy pass, and only points
+near some obstacle (a box test) are tested at all.
+"""
+
+import numpy as np
+
+from sim.field import Obstacles
+
+
+class StaticCapsules:
+    def __init__(self, obstacles: Obstacles, margin: float):
+        seg, posts = obstacles.segments, obstacles.circles
+        self.a = np.concatenate([seg[:, 0:2], posts[:, 0:2]])
+        self.e = np.concatenate([seg[:, 2:4] - seg[:, 0:2], np.zeros((len(posts), 2))])
+        self.radius = np.concatenate([np.zeros(len(seg)), posts[:, 2]])
+        length2 = (self.e * self.e).sum(axis=1)
+        self.inv_length2 = np.where(length2 > 0, 1.0 / np.where(length2 > 0, length2, 1.0), 0.0)
+        end = self.a + self.e
+        grow = (self.radius + margin)[:, None]
+        self.lo = np.minimum(self.a, end) - grow
+        self.hi = np.maximum(self.a, end) + grow
+
+    def near(self, p: np.ndarray) -> np.ndarray:
+        """Points (N, 2) within `margin` (of the constructor) plus their radius of some capsule."""
+        return ((p[:, None, :] >= self.lo) & (p[:, None, :] <= self.hi)).all(axis=2).any(axis=1)
+
+    def push_out(self, p: np.ndarray, radius: float, touch: float = 0.0):
+        """Move points p (M, 2) of circles with `radius` out of every capsule, in place.
+
+        Returns (moved anything, touching: within `touch` of a capsule) for each point.
+        """
+        wx = p[:, 0:1] - self.a[:, 0]
+        wy = p[:, 1:2] - self.a[:, 1]
+        s = np.minimum(np.maximum((wx * self.e[:, 0] + wy * self.e[:, 1]) * self.inv_length2, 0.0), 1.0)
+        dx = wx - s * self.e[:, 0]  # from the closest point to the centre
+        dy = wy - s * self.e[:, 1]
+        d = np.hypot(dx, dy)
+        reach = radius + self.radius
+        touching = (d < reach + touch).any(axis=1)
+        pen = reach - d
+        if not (pen > 1e-12).any():
+            return False, touching
+        k = np.maximum(pen, 0.0) / np.maximum(d, 1e-12)
+        p[:, 0] += (k * dx).sum(axis=1)
+        p[:, 1] += (k * dy).sum(axis=1)
+        return True, touching
+
+
+def separate_pairs(p: np.ndarray, radius: float, touch: float = 0.0):
+    """Push circles of equal `radius` at p (N, 2) apart, half each, in place: (moved, touching)."""
+    dx = p[:, None, 0] - p[None, :, 0]
+    dy = p[:, None, 1] - p[None, :, 1]
+    d = np.hypot(dx, dy)
+    np.fill_diagonal(d, np.inf)
+    touching = (d < 2 * radius + touch).any(axis=1)
+    pen = 2 * radius - d
+    if not (pen > 1e-12).any():
+        return False, touching
+    k = 0.5 * np.maximum(pen, 0.0) / np.maximum(d, 1e-12)
+    p[:, 0] += (k * dx).sum(axis=1)
+    p[:, 1] += (k * dy).sum(axis=1)
+    return True, touching
