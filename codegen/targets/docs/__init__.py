@@ -1,0 +1,144 @@
+"""The documentation target: what a reviewer reads (paper 3.6), as one self-contained `index.html`
+(inline CSS, equations in MathML, the hypergraph in SVG, no script) and as `model.md`.
+
+Everything that comes from the model is escaped: names are checked identifiers, but docs, units
+and code are free text.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from jinja2 import Environment, PackageLoader, StrictUndefined, select_autoescape
+from markupsafe import Markup
+
+from codegen import __version__, ir
+from codegen.document import ProcessorKind, StateClass
+from codegen.ir import Program
+from codegen.targets import GeneratedFile
+from codegen.targets.docs import diagram, mathml
+from codegen.targets.protocol.layout import HEADER_SIZE
+from codegen.targets.protocol.layout import layout as protocol_layout
+
+__all__ = ["render"]
+
+KIND_TITLES = {
+    ProcessorKind.SENSOR_FILTER: "sensor filter",
+    ProcessorKind.HIGHER_ACTIVATION: "higher-level activation dynamics",
+    ProcessorKind.ELEMENTARY_ACTIVATION: "elementary activation dynamics",
+    ProcessorKind.ELEMENTARY_TARGET: "elementary target dynamics",
+}
+CLASS_TITLES = {
+    StateClass.SENSOR_VAR: "Sensor variables",
+    StateClass.ACTIVATION: "Activations",
+    StateClass.TARGET: "Target variables",
+}
+
+
+def _md(text: object) -> str:
+    """Free text for a Markdown table cell or paragraph: HTML-escaped, pipes and newlines tamed."""
+    s = "" if text is None else str(text)
+    s = s.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
+    return s.replace("|", "\\|").replace("\r", " ").replace("\n", " ")
+
+
+def _fence(code: str) -> str:
+    """A backtick fence longer than any run of backticks inside the code."""
+    longest, run = 0, 0
+    for ch in code:
+        run = run + 1 if ch == "`" else 0
+        longest = max(longest, run)
+    return "`" * max(3, longest + 1)
+
+
+def _range(r) -> str:
+    return f"[{r[0]:g}, {r[1]:g}]" if r else ""
+
+
+@dataclass
+class ProcessorView:
+    processor: ir.Processor
+    position: int
+    reason: str
+    title: str
+    equations: Markup
+    euler: list[tuple[str, Markup]] = field(default_factory=list)
+
+
+def _context(program: Program, layout: dict | None) -> dict:
+    reasons = {e.processor: (i, e.reason) for i, e in enumerate(program.schedule, 1)}
+    readers: dict[str, list[str]] = {}
+    for p in program.processors:
+        for r in p.reads:
+            readers.setdefault(r, []).append(p.name)
+    for sp in program.superposition:
+        for t in sp.terms:
+            for name in (t.activation, t.target):
+                if "superposition" not in readers.setdefault(name, []):
+                    readers[name].append("superposition")
+    processors = []
+    for p in program.processors:
+        position, reason = reasons[p.name]
+        view = ProcessorView(
+            p,
+            position,
+            reason,
+            KIND_TITLES[p.kind] + (f", level {p.level}" if p.kind is ProcessorKind.HIGHER_ACTIVATION else ""),
+            mathml.body(p.body),
+        )
+        view.euler = [
+            (f"{i.name} ← {i.name} + CYCLE · {i.name}'", mathml.euler_step(i))
+            for i in program.integrations
+            if i.processor == p.name
+        ]
+        processors.append(view)
+    proto = protocol_layout(program)
+    sp_position, sp_reason = reasons.get("superposition", (len(program.schedule), ""))
+    return {
+        "program": program,
+        "version": __version__,
+        "platform": program.platform,
+        "sensors": program.states_of(StateClass.SENSOR),
+        "actuators": program.states_of(StateClass.ACTUATOR),
+        "functions": program.platform.functions,
+        "state_classes": [(CLASS_TITLES[c], program.states_of(c)) for c in CLASS_TITLES],
+        "statics": program.statics,
+        "readers": readers,
+        "processors": processors,
+        "schedule": list(enumerate(program.schedule, 1)),
+        "superposition": [(s, mathml.superposition(s)) for s in program.superposition],
+        "superposition_position": sp_position,
+        "superposition_reason": sp_reason,
+        "protocol": proto,
+        "protocol_header_size": HEADER_SIZE,
+        "svg": diagram.svg(program, layout),
+        "kind_titles": KIND_TITLES,
+    }
+
+
+def _environment(autoescape: bool) -> Environment:
+    env = Environment(
+        loader=PackageLoader("codegen.targets.docs", "templates"),
+        undefined=StrictUndefined,
+        trim_blocks=True,
+        lstrip_blocks=True,
+        keep_trailing_newline=True,
+        autoescape=select_autoescape(["html.j2"]) if autoescape else False,
+    )
+    env.filters["md"] = _md
+    env.filters["fence"] = _fence
+    env.filters["range"] = _range
+    return env
+
+
+_html = _environment(autoescape=True)
+_markdown = _environment(autoescape=False)
+
+
+def render(program: Program, layout: dict | None = None) -> list[GeneratedFile]:
+    """`index.html` and `model.md`; `layout` is the model's editor positions (processor -> [x, y])."""
+    context = _context(program, layout)
+    return [
+        GeneratedFile("index.html", _html.get_template("index.html.j2").render(context)),
+        GeneratedFile("model.md", _markdown.get_template("model.md.j2").render(context)),
+    ]
