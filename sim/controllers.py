@@ -55,23 +55,31 @@ def _problem(d) -> tuple[str, str]:
     return ", ".join(where), f"{d.code}: {d.message}"
 
 
+class TargetUnavailable(Exception):
+    """A controller target that cannot be built here (not installed, or its compilation failed)."""
+
+
 def python_class(program) -> type:
     try:
         from codegen.targets.python import load_controller
     except ImportError:
-        raise NotImplementedError("the Python target (codegen.targets.python) is not available") from None
+        raise TargetUnavailable("the Python target (codegen.targets.python) is not available") from None
     return load_controller(program)
 
 
 def cpp_class(program) -> type:
-    """The compiled C++ controller class (ctypes); its module is part of the C++ target."""
+    """The compiled C++ controller class (ctypes), compiled once per model and cached."""
     try:
+        from codegen.compile import CompileError
         from codegen.cpp_controller import load_cpp_controller
     except ImportError:
-        raise NotImplementedError(
+        raise TargetUnavailable(
             "the C++ controller wrapper (codegen.cpp_controller) is not available"
         ) from None
-    return load_cpp_controller(program)
+    try:
+        return load_cpp_controller(program)
+    except CompileError as error:
+        raise TargetUnavailable(f"the generated C++ of {program.name} did not compile: {error}") from None
 
 
 BUILDERS: dict[str, Callable[[Any], type]] = {"python": python_class, "cpp": cpp_class}
@@ -160,7 +168,7 @@ def controller_factory(
             if (path, kind) not in classes:
                 try:
                     classes[path, kind] = with_monitor(BUILDERS[kind](programs[path]))
-                except NotImplementedError as exc:
+                except TargetUnavailable as exc:
                     raise ScenarioError(where, [(f"teams[{t}].controller", str(exc))]) from None
             known = {p.name for p in programs[path].parameters}
             overrides = {k: v for k, v in team.parameters.items() if k in known}

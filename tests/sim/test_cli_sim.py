@@ -130,3 +130,28 @@ def test_fault_without_trace_option_still_saves_one(tmp_path, monkeypatch, capsy
     assert main(["sim", str(PENALTY), "--seconds", "1"]) == 1
     assert "penalty-fault.npz" in capsys.readouterr().err
     assert read_trace(tmp_path / "penalty-fault.npz")["time"].shape == (5,)
+
+
+def cpp_wrapper_available() -> bool:
+    try:
+        from codegen.cpp_controller import load_cpp_controller  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+@pytest.mark.skipif(not (python_target_available() and cpp_wrapper_available()), reason="no C++ wrapper yet")
+def test_python_and_cpp_controllers_give_the_same_match_trace(tmp_path):
+    from backend.cli.sim import prepare
+
+    traces = {}
+    for kind in ("python", "cpp"):
+        engine = prepare("match-4v4", seconds=3.0, controller=kind, trace=tmp_path / f"{kind}.npz")
+        result = engine.run()
+        assert result.fault is None
+        traces[kind] = read_trace(result.trace_path)
+    py, cpp = traces["python"], traces["cpp"]
+    assert py["poses"].shape == (150, 8, 3)
+    assert np.abs(np.diff(py["poses"][:, :, :2], axis=0)).sum() > 1.0  # the robots do move
+    for name in ("poses", "ball", "score", "active", "states"):
+        assert np.array_equal(py[name], cpp[name], equal_nan=True), name
