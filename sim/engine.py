@@ -138,6 +138,7 @@ class Engine:
             self.shots.begin()
         self.cycle = 0
         self.fault: ControllerFault | None = None
+        self.frame = None
         self._command = np.zeros((len(self.robots), 3))
         self._wall = 0.0
 
@@ -154,7 +155,8 @@ class Engine:
         self._join_and_leave(k * self.dt)
         for board in self.blackboards:
             board.deliver(k)
-        readings = self.sensors.read().robots()
+        self.frame = self.sensors.read()  # kept for viewers (laser rays)
+        readings = self.frame.robots()
         states = []
         command = self._command
         command[:] = 0.0
@@ -231,15 +233,17 @@ class Engine:
     def run(self, progress: Callable[[int, int], None] | None = None) -> RunResult:
         """Run to the end (or to a fault), save the trace if asked, and give the metrics."""
         start = clock.perf_counter()
-        while self.step():
-            if progress is not None and self.cycle % 50 == 0:
-                progress(self.cycle, self.total_cycles)
-        self._wall += clock.perf_counter() - start
-        result = RunResult(self.metrics(), list(self.shots.results) if self.shots else [], fault=self.fault)
-        if self.trace_path is not None:
-            result.trace_path = self.save_trace(self.trace_path)
-            if self.fault is not None:
-                self.fault.trace_path = result.trace_path
+        try:
+            while self.step():
+                if progress is not None and self.cycle % 50 == 0:
+                    progress(self.cycle, self.total_cycles)
+        finally:
+            # Also when interrupted (Ctrl-C) or on a simulator error: keep what was simulated.
+            self._wall += clock.perf_counter() - start
+            saved = self.save_trace(self.trace_path) if self.trace_path is not None else None
+        result = RunResult(self.metrics(), list(self.shots.results) if self.shots else [], saved, self.fault)
+        if self.fault is not None:
+            self.fault.trace_path = saved
         return result
 
     def metrics(self) -> dict:
