@@ -1,0 +1,160 @@
+"""`dd-designer bench sim --speed`: how fast DDSim runs a 4 vs 4 match with every sensor.
+
+Targets (issue 4): on one core, at the 20 ms cycle, >= 30 x real time with the generated Python
+controllers and >= 150 x with the compiled C++ ones. The time of a cycle is split into the world
+(physics and referee), the sensors (ray casting, vision, odometry), the readings (the per-robot dictionaries of the sensors),
+the controllers (their `step`, `public` and `trace` calls) and the rest of the engine
+(team communication, fault checks, trace recording).
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+
+from sim.controllers import controller_factory
+from sim.engine import Engine
+from sim.scenario import load_scenario, scenario_path
+
+TARGETS = {"python": 30.0, "cpp": 150.0}
+
+
+class _Timed:
+    """A controller whose calls are timed; the engine cannot tell it from the controller itself."""
+
+    __slots__ = ("clock", "inner", "monitor")
+
+    def __init__(self, inner, clock: list[float]):
+        self.inner, self.clock, self.monitor = inner, clock, getattr(inner, "monitor", None)
+
+    def reset(self):
+        self.inner.reset()
+
+    def step(self, sensors, mates):
+        start = time.perf_counter()
+        out = self.inner.step(sensors, mates)
+        self.clock[0] += time.perf_counter() - start
+        return out
+
+    def public(self):
+        start = time.perf_counter()
+        out = self.inner.public()
+        self.clock[0] += time.perf_counter() - start
+        return out
+
+    def trace(self):
+        start = time.perf_counter()
+        out = self.inner.trace()
+        self.clock[0] += time.perf_counter() - start
+        return out
+
+
+def measure(controller: str, seconds: float = 20.0, scenario: str = "match-4v4") -> dict:
+    """Microseconds per cycle of the match with `controller` ("python" or "cpp") for every team."""
+    path = scenario_path(scenario)
+    loaded, field = load_scenario(path, {"seconds": seconds})
+    factory = controller_factory(loaded, path, controller)
+    clocks = {"world": [0.0], "sensors": [0.0], "readings": [0.0], "controllers": [0.0]}
+    engine = Engine(loaded, field, lambda team, i: _Timed(factory(team, i), clocks["controllers"]))
+    _time_method(engine.world, "step", clocks["world"])
+    _time_method(engine.referee, "observe", clocks["world"])
+    read = engine.sensors.read
+
+    def timed_read():
+        start = time.perf_counter()
+        frame = read()
+        _time_method(frame, "robots", clocks["readings"])
+        clocks["sensors"][0] += time.perf_counter() - start
+        return frame
+
+    engine.sensors.read = timed_read
+    clocks["controllers"][0] = 0.0  # construction and the first reset are not part of a cycle
+    start = time.perf_counter()
+    while engine.step():
+        pass
+    wall = time.perf_counter() - start
+    assert engine.fault is None, f"the benchmark match faulted: {engine.fault}"
+    cycles = engine.cycle
+    per = 1e6 / cycles
+    parts = {f"{name}_us": clock[0] * per for name, clock in clocks.items()}
+    parts["engine_us"] = wall * per - sum(parts.values())
+    return {
+        "controller": controller,
+        "robots": engine.world.n,
+        "laser_beams": engine.platform.laser_beams,
+        "cycles": cycles,
+        "simulated_s": cycles * engine.dt,
+        "wall_s": wall,
+        "realtime_factor": cycles * engine.dt / wall,
+        "us_per_cycle": wall * per,
+        **parts,
+        "target_realtime_factor": TARGETS[controller],
+    }
+
+
+def _time_method(obj, name: str, clock: list[float]) -> None:
+    method = getattr(obj, name)
+
+    def timed(*args, **kwargs):
+        start = time.perf_counter()
+        out = method(*args, **kwargs)
+        clock[0] += time.perf_counter() - start
+        return out
+
+    setattr(obj, name, timed)
+
+
+def cpp_available() -> bool:
+    try:
+        import codegen.cpp_controller  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("sim", help="simulator speed: 4 vs 4, all sensors, Python and C++ controllers")
+    p.add_argument("--speed", action="store_true", help="measure the speed of the 4 vs 4 match")
+    p.add_argument("--seconds", type=float, default=20.0, help="simulated seconds per run (default 20)")
+    p.add_argument("--controller", choices=["python", "cpp"], action="append", help="only these targets")
+    p.add_argument("--json", action="store_true", help="print the figures as JSON")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    if not args.speed:
+        print("dd-designer bench sim: only --speed is implemented so far", file=sys.stderr)
+        return 2
+    kinds = args.controller or ["python", *(["cpp"] if cpp_available() else [])]
+    rows = []
+    for i, kind in enumerate(kinds, 1):
+        print(
+            f"[{i}/{len(kinds)}] 4 vs 4 for {args.seconds:g} s with {kind} controllers ...", file=sys.stderr
+        )
+        rows.append(measure(kind, args.seconds))
+    if args.json:
+        print(json.dumps(rows, indent=2))
+        return 0
+    print(
+        f"{'controller':>10} {'x real time':>12} {'us/cycle':>9} {'world':>7} {'sensors':>8} {'ctrl':>7} {'engine':>7}"
+    )
+    for r in rows:
+        print(
+            f"{r['controller']:>10} {r['realtime_factor']:>8.1f} x{'' if r['realtime_factor'] >= r['target_realtime_factor'] else '!':1}"
+            f" {r['us_per_cycle']:>9.0f} {r['world_us']:>7.0f} {r['sensors_us']:>8.0f} {r['readings_us']:>9.0f}"
+            f" {r['controllers_us']:>7.0f} {r['engine_us']:>7.0f}"
+        )
+    r0 = rows[0]
+    print(f"{r0['robots']} robots, laser {r0['laser_beams']} beams, 20 ms cycle; '!' marks a missed target")
+    print("targets: python >= 30 x real time, cpp >= 150 x")
+    return 0
+
+
+if __name__ == "__main__":
+    import argparse
+
+    parser = argparse.ArgumentParser(prog="python -m backend.bench.sim")
+    register(parser.add_subparsers(dest="bench", required=True))
+    namespace = parser.parse_args(["sim", *sys.argv[1:]])
+    sys.exit(namespace.func(namespace))
