@@ -19,6 +19,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from codegen.check import check_document
+from codegen.mangle import mangle
 from codegen.targets.protocol import layout, render
 from codegen.targets.protocol.layout import HEADER_SIZE, cpp_members, version_of
 
@@ -127,14 +128,15 @@ def test_layout_is_header_then_fields_in_public_order():
     assert [(f.offset, f.size) for f in lay.fields] == [(16, 1), (17, 4), (21, 8), (29, 8), (37, 4)]
     assert lay.size == 41
     # Header members and C++ keywords are renamed in the C++ struct only.
-    assert [f.member for f in lay.fields] == ["seen", "hits", "dist", "cycle_", "new_"]
+    assert [f.member for f in lay.fields] == ["seen", "hits", "dist", "_k_cycle", "_k_new"]
     codec_src = next(f.content for f in render(program) if f.path == "protocol.hpp")
-    assert "std::int32_t new_;" in codec_src and "double cycle_;" in codec_src
+    assert "std::int32_t _k_new;" in codec_src and "double _k_cycle;" in codec_src
 
 
-def test_cpp_members_never_collide():
-    assert cpp_members(["new", "new_", "x"]) == {"new": "new__", "new_": "new_", "x": "x"}
-    assert cpp_members(["robot_id"]) == {"robot_id": "robot_id_"}
+def test_cpp_members_are_mangled_like_every_target_and_never_collide():
+    assert cpp_members(["new", "new_", "x"]) == {"new": mangle("new"), "new_": "new_", "x": "x"}
+    assert mangle("new") == "_k_new"
+    assert cpp_members(["robot_id", "cycle"]) == {"robot_id": "_k_robot_id", "cycle": "_k_cycle"}
 
 
 def test_a_model_without_public_states_has_a_header_only_protocol():

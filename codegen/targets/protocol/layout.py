@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from codegen.ir import Program
+from codegen.mangle import mangle
 
 MAGIC = b"DDTP"
 # Revision of the framing itself (header, encodings); it is hashed into every version.
@@ -30,119 +31,19 @@ ENCODINGS = {
     "bool": ("B", 1, "bool"),
 }
 
-# C++ keywords and the header members: a public state with one of these names gets a member
-# name with trailing underscores, as many as it takes to differ from every other public state.
-_CPP_RESERVED = frozenset(
-    [
-        "alignas",
-        "alignof",
-        "and",
-        "and_eq",
-        "asm",
-        "auto",
-        "bitand",
-        "bitor",
-        "bool",
-        "break",
-        "case",
-        "catch",
-        "char",
-        "char8_t",
-        "char16_t",
-        "char32_t",
-        "class",
-        "compl",
-        "concept",
-        "const",
-        "consteval",
-        "constexpr",
-        "constinit",
-        "const_cast",
-        "continue",
-        "co_await",
-        "co_return",
-        "co_yield",
-        "decltype",
-        "default",
-        "delete",
-        "do",
-        "double",
-        "dynamic_cast",
-        "else",
-        "enum",
-        "explicit",
-        "export",
-        "extern",
-        "false",
-        "float",
-        "for",
-        "friend",
-        "goto",
-        "if",
-        "inline",
-        "int",
-        "long",
-        "mutable",
-        "namespace",
-        "new",
-        "noexcept",
-        "not",
-        "not_eq",
-        "nullptr",
-        "operator",
-        "or",
-        "or_eq",
-        "private",
-        "protected",
-        "public",
-        "register",
-        "reinterpret_cast",
-        "requires",
-        "return",
-        "short",
-        "signed",
-        "sizeof",
-        "static",
-        "static_assert",
-        "static_cast",
-        "struct",
-        "switch",
-        "template",
-        "this",
-        "thread_local",
-        "throw",
-        "true",
-        "try",
-        "typedef",
-        "typeid",
-        "typename",
-        "union",
-        "unsigned",
-        "using",
-        "virtual",
-        "void",
-        "volatile",
-        "wchar_t",
-        "while",
-        "xor",
-        "xor_eq",
-        "robot_id",
-        "cycle",
-    ]
-)
+# The header members of `dd_protocol::Message`; a public state of one of these names needs another.
+_HEADER_MEMBERS = frozenset({"robot_id", "cycle"})
 
 
 def cpp_members(names: list[str]) -> dict[str, str]:
-    """The members of `dd_protocol::Message` for the public states: `["new", "x"]` -> `{"new": "new_", "x": "x"}`."""
-    taken = set(names)
-    members = {}
-    for name in names:
-        member = name
-        while member in _CPP_RESERVED or (member != name and member in taken):
-            member += "_"
-        taken.add(member)
-        members[name] = member
-    return members
+    """The `dd_protocol::Message` members of the public states: `["new", "cycle", "x"]` ->
+    `{"new": "_k_new", "cycle": "_k_cycle", "x": "x"}`.
+
+    The same mangling as every other target (codegen.mangle), so that the C++ program names a
+    public state alike in its state struct and in the message; names with a leading `_` belong
+    to the generator, so the header members' stand-ins cannot meet a model name.
+    """
+    return {n: "_k_" + n if n in _HEADER_MEMBERS else mangle(n) for n in names}
 
 
 @dataclass(frozen=True, slots=True)
@@ -151,7 +52,7 @@ class Field:
     type: str  # float, int or bool
     offset: int  # bytes from the start of the message
     size: int
-    member: str  # the C++ member name (the state name unless it is a C++ keyword)
+    member: str  # the C++ member name (see cpp_members)
 
     @property
     def code(self) -> str:
