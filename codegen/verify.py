@@ -115,7 +115,7 @@ def slot_names(program: ir.Program) -> list[str]:
             continue
         index = [[]]
         for d in slot.type.dims:
-            index = [i + [k] for i in index for k in range(d)]
+            index = [[*i, k] for i in index for k in range(d)]
         names += [slot.name + "".join(f"[{k}]" for k in i) for i in index]
     return names
 

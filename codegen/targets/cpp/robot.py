@@ -1,0 +1,67 @@
+"""The robot program around the model: platform interface, simulator platform, main loop, CMake."""
+
+from __future__ import annotations
+
+from codegen import ir
+from codegen.comment import comment_lines
+from codegen.document import StateClass
+from codegen.targets import GeneratedFile
+from codegen.targets.cpp.printer import cpp_type, float_literal
+from codegen.targets.python.printer import ident
+
+
+def robot_files(program: ir.Program) -> list[GeneratedFile]:
+    from codegen.project import header_lines
+    from codegen.targets.cpp import FLAGS, WARNINGS, _cstr, _env
+    from codegen.targets.protocol.layout import layout
+
+    name = ident(program.name)
+    sensors, offset = [], 0
+    for s in program.states_of(StateClass.SENSOR):
+        sensors.append(
+            {
+                "name": ident(s.name),
+                "member": ident(s.name),
+                "type": cpp_type(s.type),
+                "base": str(s.type),
+                "size": s.type.size,
+                "offset": offset,
+                "note": (comment_lines(" ".join(x for x in (s.unit and f"[{s.unit}]", s.doc) if x)) or [""])[
+                    0
+                ][:160],
+            }
+        )
+        offset += s.type.size
+    actuators = [
+        {
+            "name": ident(sp.actuator),
+            "member": ident(sp.actuator),
+            "note": (comment_lines(program.state(sp.actuator).doc) or [""])[0][:160],
+        }
+        for sp in program.superposition
+    ]
+    fields = {f.name: f.member for f in layout(program).fields}
+    context = {
+        "header": header_lines(program),
+        "model": _cstr(program.name),
+        "revision": _cstr(program.revision),
+        "platform": _cstr(program.platform.name),
+        "name": name,
+        "hpp": f"{name}.hpp",
+        "cycle": float_literal(program.cycle),
+        "sensors": sensors,
+        "n_values": offset,
+        "actuators": actuators,
+        "actuator_list": ", ".join(a["name"] for a in actuators) or "none",
+        "public": [{"member": ident(s.name), "field": fields[s.name]} for s in program.public],
+        "flags": " ".join(f for f in [*FLAGS, *WARNINGS] if not f.startswith(("-std", "-O"))),
+    }
+    return [
+        GeneratedFile(path, _env.get_template(f"{template}.j2").render(context))
+        for path, template in (
+            ("platform.hpp", "platform.hpp"),
+            ("platform_sim.cpp", "platform_sim.cpp"),
+            ("main.cpp", "main.cpp"),
+            ("CMakeLists.txt", "CMakeLists.txt"),
+        )
+    ]
