@@ -8,12 +8,14 @@ from pathlib import Path
 
 import pytest
 import yaml
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from codegen import ir
 from codegen.check import check_document
 from codegen.targets.docs import diagram, mathml, render
 from codegen.targets.protocol import layout as protocol_layout
-from codegen.types import FLOAT, INT
+from codegen.types import BOOL, FLOAT, INT
 
 REPO = Path(__file__).resolve().parents[2]
 MATHML = "{http://www.w3.org/1998/Math/MathML}"
@@ -117,16 +119,24 @@ def text_of(markup: str) -> str:
 # --- contents -------------------------------------------------------------------------------
 
 
-def test_every_processor_state_and_schedule_entry_is_documented(goalkeeper):
-    program, html, md = goalkeeper
+@pytest.fixture(scope="module", params=["goalkeeper", "field_player"])
+def example(request):
+    doc = yaml.safe_load((REPO / "examples" / f"{request.param}.yaml").read_text())
+    program = program_of(doc)
+    files = {f.path: f.content for f in render(program, layout=doc.get("layout"))}
+    return program, files["index.html"], files["model.md"]
+
+
+def test_every_processor_state_and_schedule_entry_is_documented(example):
+    program, html, md = example
     for p in program.processors:
         assert f'id="p-{p.name}"' in html
         assert f". {p.name}\n" in md
     for s in program.states:
         assert f'id="s-{s.name}"' in html, s.name
         assert f"`{s.name}`" in md, s.name
-    for st in program.statics:
-        assert st.qualified in html and st.qualified in md
+    for static in program.statics:
+        assert static.qualified in html and static.qualified in md
     for e in program.schedule:
         assert e.reason in html and e.reason in md
     for f in program.platform.functions:
@@ -337,3 +347,35 @@ def test_public_states_and_protocol_are_documented(goalkeeper):
         s.pop("public", None)
     empty = render(program_of(nobody))[0].content
     assert "the 16-byte header only" in empty
+
+
+# --- property: any expression prints as well-formed MathML ----------------------------------
+
+_leaf = st.one_of(
+    st.sampled_from(["a", "b_c", "phi", "home_dist"]).map(_a),
+    st.floats(allow_nan=True, allow_infinity=True).map(lambda v: ir.Const(FLOAT, v)),
+    st.sampled_from(["PI", "E", "INF", "CYCLE"]).map(lambda n: ir.Ref(FLOAT, ir.RefKind.CONST, n)),
+)
+
+
+def _extend(children):
+    binary = st.tuples(st.sampled_from(["add", "sub", "mul", "div", "mod"]), children, children).map(
+        lambda t: ir.Binary(FLOAT, *t)
+    )
+    unary = children.map(lambda c: ir.Unary(FLOAT, "neg", c))
+    call = st.tuples(
+        st.sampled_from(["sqrt", "abs", "floor", "exp", "sin", "pow", "atan2"]), children, children
+    ).map(lambda t: ir.Call(FLOAT, t[0], (t[1],) if t[0] not in ("pow", "atan2") else (t[1], t[2])))
+    select = st.tuples(children, children, children).map(
+        lambda t: ir.Select(FLOAT, ir.Binary(BOOL, "lt", t[0], t[1]), t[1], t[2])
+    )
+    return st.one_of(binary, unary, call, select)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.recursive(_leaf, _extend, max_leaves=12))
+def test_any_expression_is_well_formed_mathml_with_balanced_parentheses(e):
+    markup, _ = mathml.expr(e)
+    root = ET.fromstring(str(mathml.math(markup)))
+    ops = [el.text for el in root.iter(f"{MATHML}mo")]
+    assert ops.count("(") == ops.count(")")

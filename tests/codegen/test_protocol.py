@@ -70,6 +70,7 @@ def no_public_doc() -> dict:
 
 MODELS = {
     "goalkeeper": goalkeeper_doc,
+    "field_player": lambda: yaml.safe_load((REPO / "examples" / "field_player.yaml").read_text()),
     "mixed": lambda: yaml.safe_load(MIXED),
     "no_public": no_public_doc,
 }
