@@ -155,3 +155,17 @@ def test_python_and_cpp_controllers_give_the_same_match_trace(tmp_path):
     assert np.abs(np.diff(py["poses"][:, :, :2], axis=0)).sum() > 1.0  # the robots do move
     for name in ("poses", "ball", "score", "active", "states"):
         assert np.array_equal(py[name], cpp[name], equal_nan=True), name
+
+
+def test_progress_bar_only_on_a_terminal(monkeypatch, capsys):
+    from tests.sim.drivers import Constant
+
+    monkeypatch.setattr("backend.cli.sim.controller_factory", lambda *a: lambda team, i: Constant())
+    assert main(["sim", str(PENALTY), "--seconds", "2"]) == 0
+    out, err = capsys.readouterr()
+    assert "\r[" not in err and "simulated 2.00 s in 100 cycles" in out
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: True)
+    assert main(["sim", str(PENALTY), "--seconds", "2"]) == 0
+    err = capsys.readouterr().err
+    assert "\r[###############...............]  50%  cycle 50/100" in err
+    assert err.rstrip().endswith("100%  cycle 100/100")
