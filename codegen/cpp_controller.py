@@ -39,6 +39,8 @@ _SIGNATURES = {
     "ddc_set_mates": ([ctypes.c_void_p, ctypes.c_int, _PD, ctypes.c_int], ctypes.c_int),
     "ddc_public_values": ([ctypes.c_void_p, _PD, ctypes.c_int], ctypes.c_int),
     "ddc_get_actuators": ([ctypes.c_void_p, _PD, ctypes.c_int], ctypes.c_int),
+    "ddc_sensor_values": ([], ctypes.c_int),
+    "ddc_cycle": ([ctypes.c_void_p, _PD, _PD, ctypes.POINTER(ctypes.c_int), _PD], ctypes.c_int),
 }
 
 
@@ -84,6 +86,10 @@ class CppController:
             raise MemoryError("ddc_create failed")
         self._trace = (_D * self.TRACE_SIZE)()
         self._act = (_D * max(1, len(self.ACTUATORS)))()
+        self._sensors = (_D * max(1, self._N_SENSOR_VALUES))()
+        self._mates = (_D * max(1, len(self.PUBLIC) * self.TEAM_SIZE))()
+        self._counts = (ctypes.c_int * max(1, len(self.PUBLIC)))()
+        self._get_sensors()
         for name, value in (params or {}).items():
             self.set_param(name, value)
 
@@ -95,6 +101,14 @@ class CppController:
 
     def reset(self) -> None:
         self._lib.ddc_reset(self._h)
+        self._get_sensors()
+
+    def _get_sensors(self) -> None:
+        # The sensor buffer mirrors the model's sensors, so that a missing sensor keeps its value.
+        base = ctypes.addressof(self._sensors)
+        for name, (offset, size) in self._SENSOR_SPANS.items():
+            at = ctypes.cast(base + 8 * offset, _PD)
+            self._lib.ddc_get(self._h, self._SLOTS[name], at, size)
 
     @property
     def cycle_count(self) -> int:
@@ -108,18 +122,32 @@ class CppController:
             raise ValueError(f"cannot set slot {slot}")
 
     def step(self, sensors: Mapping, mates: Mapping | None = None) -> dict[str, float]:
-        lib, h = self._lib, self._h
+        buf, spans = self._sensors, self._SENSOR_SPANS
         for name, value in sensors.items():
-            slot = self._SENSOR_SLOTS.get(name)
-            if slot is not None:
-                self._put(slot, value)
-        for i, name in enumerate(self.PUBLIC):
-            values = [] if mates is None else list(mates.get(name) or ())
-            flat = [float(v) for v in values]
-            lib.ddc_set_mates(h, i, (_D * max(1, len(flat)))(*flat), len(flat))
-        lib.ddc_step(h)
-        lib.ddc_get_actuators(h, self._act, len(self._act))
-        return {name: self._act[i] for i, name in enumerate(self.ACTUATORS)}
+            span = spans.get(name)
+            if span is None:
+                continue
+            offset, size = span
+            if size == 1:
+                buf[offset] = value
+            else:
+                flat = _flat(value) if self._NESTED[name] else list(value)
+                if len(flat) != size:
+                    flat = (flat + [0.0] * size)[:size]
+                buf[offset : offset + size] = flat
+        counts = self._counts
+        if mates is None:
+            for i in range(len(self.PUBLIC)):
+                counts[i] = 0
+        else:
+            team, mbuf = self.TEAM_SIZE, self._mates
+            for i, name in enumerate(self.PUBLIC):
+                values = list(mates.get(name) or ())[:team]
+                counts[i] = len(values)
+                mbuf[i * team : i * team + len(values)] = values
+        self._lib.ddc_cycle(self._h, buf, self._mates, counts, self._act)
+        act = self._act
+        return {name: act[i] for i, name in enumerate(self.ACTUATORS)}
 
     def get(self, name: str):
         slot = self._SLOTS[name]
@@ -131,6 +159,8 @@ class CppController:
 
     def set(self, name: str, value) -> None:
         self._put(self._SLOTS[name], value)
+        if name in self._SENSOR_SPANS:
+            self._get_sensors()
 
     @property
     def params(self) -> dict:
@@ -180,6 +210,9 @@ def controller_class(program: ir.Program, library: Path) -> type[CppController]:
         "MONITOR": monitor_table(program),
         "_SLOTS": slots,
         "_SENSOR_SLOTS": {n: i for n, i in slots.items() if n in sensors},
+        "_SENSOR_SPANS": {t.name: (t.offset, t.type.size) for t in layout if t.name in sensors},
+        "_NESTED": {t.name: len(t.type.dims) > 1 for t in layout if t.name in sensors},
+        "_N_SENSOR_VALUES": sum(t.type.size for t in layout if t.name in sensors),
         "_SIZES": [t.type.size for t in layout],
         "_TYPES": [(t.type.base, t.type.dims) for t in layout],
         "_PARAMS": {p.name: (i, p.type.base) for i, p in enumerate(program.parameters)},

@@ -201,6 +201,7 @@ def model_files(program: ir.Program) -> list[GeneratedFile]:
         "ext": ext,
         "slots": slots,
         "n_sensors": len(program.states_of(StateClass.SENSOR)),
+        "n_sensor_values": sum(s.type.size for s in program.states_of(StateClass.SENSOR)),
         "public": [{"name": _cstr(s.name), "member": ident(s.name)} for s in program.public],
         "actuators": [
             {"name": _cstr(sp.actuator), "member": ident(sp.actuator)} for sp in program.superposition
