@@ -126,3 +126,16 @@ def test_arrays_statics_and_infinities():
     assert by_name["scan.seen"]["type"] == "int"
     assert {p["name"]: p["value"] for p in monitor["parameters"]} == {"FAR": "inf", "K": 2}
     assert monitor["cycle"] == 0.05
+
+
+def test_monitor_json_agrees_with_the_python_controllers_monitor_table():
+    # The simulator decodes traces with the controller's MONITOR, the dashboard with monitor.json.
+    from codegen.targets.python import monitor_table
+
+    for program in (goalkeeper(), program_of(yaml.safe_load(ARRAYS))):
+        ours = monitor_of(program)["states"]
+        theirs = monitor_table(program)
+        assert len(ours) == len(theirs)
+        for a, b in zip(ours, theirs, strict=True):
+            for key in ("name", "class", "type", "unit", "processor", "offset"):
+                assert a[key] == b[key], (a["name"], key)
