@@ -7,6 +7,7 @@ are given; `serve(view)` is the wall-clock loop that the `dd-designer view` comm
 """
 
 import math
+import threading
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
@@ -234,6 +235,8 @@ class _View:
         self.playing = False
         self.speed = 1.0
         self._due = 0.0
+        # GUI callbacks run on viser's threads, `tick` on the caller's: one at a time.
+        self.lock = threading.RLock()
 
     def add_common_controls(self) -> None:
         gui = self.server.gui
@@ -243,8 +246,12 @@ class _View:
         self.rays_box = gui.add_checkbox("show rays", initial_value=False)
         self.status = gui.add_markdown("")
         self.details = gui.add_markdown("")
-        self.robot_picker.on_update(lambda _: self.redraw())
-        self.rays_box.on_update(lambda _: self.redraw())
+        self.robot_picker.on_update(lambda _: self.locked(self.redraw))
+        self.rays_box.on_update(lambda _: self.locked(self.redraw))
+
+    def locked(self, action, *args) -> None:
+        with self.lock:
+            action(*args)
 
     @property
     def selected(self) -> int:
@@ -265,7 +272,7 @@ class _View:
         steps = int(self._due / self.dt)
         self._due -= steps * self.dt
         if steps:
-            self.advance(steps)
+            self.locked(self.advance, steps)
 
 
 class LiveView(_View):
@@ -283,8 +290,8 @@ class LiveView(_View):
         self.reset_button = gui.add_button("reset")
         self.play_button.on_click(lambda _: setattr(self, "playing", True))
         self.pause_button.on_click(lambda _: setattr(self, "playing", False))
-        self.step_button.on_click(lambda _: self.advance(1))
-        self.reset_button.on_click(lambda _: self.reset())
+        self.step_button.on_click(lambda _: self.locked(self.advance, 1))
+        self.reset_button.on_click(lambda _: self.locked(self.reset))
         self.add_common_controls()
         self.redraw()
 
@@ -341,7 +348,7 @@ class ReplayView(_View):
         self.pause_button = gui.add_button("pause")
         self.play_button.on_click(lambda _: setattr(self, "playing", True))
         self.pause_button.on_click(lambda _: setattr(self, "playing", False))
-        self.slider.on_update(lambda _: self.redraw())
+        self.slider.on_update(lambda _: self.locked(self.redraw))
         self.add_common_controls()
         self.redraw()
 
