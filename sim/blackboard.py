@@ -33,6 +33,12 @@ class TeamBlackboard:
         self._in_flight: deque = deque()  # (arrival cycle, sender, receivers, values)
         self._inbox: list[dict[int, tuple[int, dict[str, float]]]] = [{} for _ in range(members)]
 
+    def declare(self, names) -> None:
+        """Public state names that exist before anything is sent (their vectors start empty)."""
+        for name in names:
+            if name not in self.names:
+                self.names.append(name)
+
     def publish(self, cycle: int, sender: int, values: Mapping[str, float]) -> None:
         if not self.present[sender] or not values:
             return

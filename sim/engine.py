@@ -125,10 +125,12 @@ class Engine:
             if not active:
                 self.blackboards[t].leave(i)
         self.controllers = [controller_factory(scenario.teams[t], i) for t, i, _ in self.robots]
-        for ctrl in self.controllers:
+        for (t, _, _), ctrl in zip(self.robots, self.controllers, strict=True):
             ctrl.reset()
+            self.blackboards[t].declare(ctrl.public())
         widths = [len(ctrl.trace()) for ctrl in self.controllers]
         self.writer = TraceWriter(self.total_cycles, len(self.robots), widths, len(field.goals))
+        self._state_columns = np.arange(self.writer.states.shape[2]) < np.array(widths)[:, None]
         self.teams_scored = [g.defended_by for g in field.goals]
         self.shots: ShotRunner | None = None
         if scenario.shots is not None:
@@ -173,6 +175,12 @@ class Engine:
             states.append(values)
         score = [self.referee.score[name] for name in self.teams_scored]
         self.writer.record(k * self.dt, w.pose, w.ball, w.active, score, states)
+        # States are checked on the recorded row, all robots at once (the padding is not looked at).
+        bad = ~np.isfinite(self.writer.states[k]) & self._state_columns & w.active[:, None]
+        if bad.any():
+            self.writer.count -= 1  # the trace keeps the complete cycles before the fault
+            self.fault = self._state_fault(bad, k)
+            return False
         w.step(command)
         event = self.referee.observe()
         if self.shots is not None:
@@ -194,19 +202,21 @@ class Engine:
             out = ctrl.step(reading, board.mates(i, k))
             row = [float(out[name]) if name in out else math.nan for name in ACTUATORS]
             board.publish(k, i, ctrl.public())
-            values = np.asarray(ctrl.trace(), dtype=np.float64)
+            values = ctrl.trace()
         except Exception as error:
             raise ControllerFault(team, i, k, time, f"raised {type(error).__name__}: {error}") from error
         for name, value in zip(ACTUATORS, row, strict=True):
             if not math.isfinite(value):
                 what = f"actuator {name} missing" if name not in out else f"actuator {name}"
                 raise ControllerFault(team, i, k, time, what, None if name not in out else value)
-        if not np.isfinite(values).all():
-            bad = int(np.flatnonzero(~np.isfinite(values))[0])
-            raise ControllerFault(
-                team, i, k, time, f"state {state_name(ctrl.monitor, bad)}", float(values[bad])
-            )
         return row, values
+
+    def _state_fault(self, bad: np.ndarray, k: int) -> ControllerFault:
+        j, index = (int(v) for v in np.argwhere(bad)[0])
+        t, i, _ = self.robots[j]
+        name = state_name(self.controllers[j].monitor, index)
+        value = float(self.writer.states[k, j, index])
+        return ControllerFault(self.scenario.teams[t].name, i, k, k * self.dt, f"state {name}", value)
 
     def _join_and_leave(self, now: float) -> None:
         w = self.world

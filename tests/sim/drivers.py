@@ -31,6 +31,7 @@ class Recorder(Constant):
     def __init__(self):
         super().__init__()
         self.count = 0
+        self.robot_id = -1  # known from the first sensor reading on
         self.seen = []
 
     def step(self, sensors, mates):

@@ -70,3 +70,9 @@ def test_leaving_and_joining():
     exchange(b, 2, [{"x": 0.0}, {"x": 1.0}, {"x": 2.0}])
     seen = exchange(b, 3, [None, None, None])
     assert seen[0] == {"x": [1.0, 2.0]} and seen[2] == {"x": [0.0, 1.0]}
+
+
+def test_declared_states_have_empty_vectors_before_anything_arrives():
+    b = board()
+    b.declare(["ball_x", "ball_seen"])
+    assert b.mates(0, 0) == {"ball_x": [], "ball_seen": []}
