@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import re
 import xml.etree.ElementTree as ET
+from html.parser import HTMLParser
 from pathlib import Path
 
 import pytest
@@ -379,3 +380,38 @@ def test_any_expression_is_well_formed_mathml_with_balanced_parentheses(e):
     root = ET.fromstring(str(mathml.math(markup)))
     ops = [el.text for el in root.iter(f"{MATHML}mo")]
     assert ops.count("(") == ops.count(")")
+
+
+class _TagBalance(HTMLParser):
+    VOID = frozenset({"meta", "br", "img", "hr", "link", "input", "col", "wbr"})
+
+    def __init__(self):
+        super().__init__()
+        self.stack: list[str] = []
+        self.problems: list[str] = []
+
+    def handle_starttag(self, tag, attrs):
+        if tag not in self.VOID:
+            self.stack.append(tag)
+
+    def handle_endtag(self, tag):
+        if not self.stack or self.stack[-1] != tag:
+            self.problems.append(f"</{tag}> closes {self.stack[-1:] or 'nothing'} at {self.getpos()}")
+        else:
+            self.stack.pop()
+
+
+@pytest.mark.parametrize("model", ["goalkeeper", "everything", "hostile"])
+def test_index_html_is_balanced(model):
+    doc = {
+        "goalkeeper": goalkeeper_doc(),
+        "everything": yaml.safe_load(EVERYTHING),
+        "hostile": yaml.safe_load(HOSTILE),
+    }
+    html = render(program_of(doc[model]))[0].content
+    parser = _TagBalance()
+    parser.feed(html)
+    parser.close()
+    assert parser.problems == [] and parser.stack == []
+    assert html.count("<script") == 0 and "<style>" in html  # self-contained, no script
+    assert not re.search(r'(src|href)="(?!#)', html)  # nothing loaded from elsewhere, links are anchors
