@@ -156,6 +156,8 @@ def controller_factory(
             if path not in programs:
                 programs[path] = check_model(path)
             paths.append(path)
+            if team.revision and robot.model is None:
+                _check_revision(where, t, team.revision, path, programs[path])
         _check_overrides(where, t, team, [programs[p] for p in paths])
         models.append(paths)
 
@@ -180,6 +182,14 @@ def controller_factory(
         return instantiate(cls, parameters)
 
     return factory
+
+
+def _check_revision(where, t: int, wanted: str, path: Path, program) -> None:
+    """A team pinned to a revision (a prefix of the content hash) must get exactly that model."""
+    if not program.revision.startswith(wanted):
+        raise ScenarioError(
+            where, [(f"teams[{t}].revision", f"{path} is revision {program.revision[:12]}, not {wanted!r}")]
+        )
 
 
 def _check_overrides(where, t: int, team: TeamEntry, programs: list) -> None:

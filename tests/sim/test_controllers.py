@@ -80,3 +80,19 @@ def test_cpp_controller_without_its_wrapper_is_a_scenario_error():
     scenario, _ = make_scenario([team("blue", [[-4.0, 0.0, 0.0]], controller="cpp")])
     with pytest.raises(ScenarioError, match=r"teams\[0\]\.controller: the C\+\+ controller wrapper"):
         controller_factory(scenario, "x.yaml")
+
+
+def test_a_team_pinned_to_another_revision_is_refused():
+    from codegen.check import content_hash
+    from codegen.loading import read_structured
+
+    revision = content_hash(read_structured(ROOT / "examples" / "goalkeeper.yaml"))
+    scenario, _ = make_scenario([team("blue", [[-4.0, 0.0, 0.0]], revision="0123abcd")])
+    with pytest.raises(
+        ScenarioError, match=rf"teams\[0\]\.revision: .*goalkeeper.yaml is revision {revision[:12]}"
+    ):
+        controller_factory(scenario, "x.yaml")
+    pinned, _ = make_scenario([team("blue", [[-4.0, 0.0, 0.0]], revision=revision[:10])])
+    if python_target_available():
+        keeper = controller_factory(pinned, "x.yaml")(pinned.teams[0], 0)
+        assert keeper.REVISION.startswith(revision[:10]) and keeper.params["H"] == 2.0
