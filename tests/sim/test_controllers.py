@@ -69,16 +69,18 @@ def test_one_class_per_model_and_team_overrides():
     assert len(keeper.monitor["states"]) == len(keeper.trace())
 
 
-@needs_python_target
-def test_cpp_controller_without_its_wrapper_is_a_scenario_error():
-    try:
-        import codegen.cpp_controller  # noqa: F401
-    except ImportError:
-        pass
-    else:
-        pytest.skip("the C++ wrapper exists")
+def test_cpp_compile_failure_is_a_scenario_error(monkeypatch):
+    compile_module = pytest.importorskip("codegen.compile")
+    wrapper = pytest.importorskip("codegen.cpp_controller")
+
+    def fail(program):
+        raise compile_module.CompileError("g++: error: out of memory")
+
+    monkeypatch.setattr(wrapper, "load_cpp_controller", fail)
     scenario, _ = make_scenario([team("blue", [[-4.0, 0.0, 0.0]], controller="cpp")])
-    with pytest.raises(ScenarioError, match=r"teams\[0\]\.controller: the C\+\+ controller wrapper"):
+    with pytest.raises(
+        ScenarioError, match=r"teams\[0\]\.controller: the generated C\+\+ of goalkeeper did not"
+    ):
         controller_factory(scenario, "x.yaml")
 
 
