@@ -40,6 +40,7 @@ _SIGNATURES = {
     "ddc_public_values": ([ctypes.c_void_p, _PD, ctypes.c_int], ctypes.c_int),
     "ddc_get_actuators": ([ctypes.c_void_p, _PD, ctypes.c_int], ctypes.c_int),
     "ddc_sensor_values": ([], ctypes.c_int),
+    "ddc_time_steps": ([ctypes.c_void_p, ctypes.c_long, _PD], None),
     "ddc_cycle": ([ctypes.c_void_p, _PD, _PD, ctypes.POINTER(ctypes.c_int), _PD], ctypes.c_int),
 }
 
@@ -187,6 +188,12 @@ class CppController:
     def step_n(self, n: int) -> None:
         """n cycles inside C++ without new inputs (for timing the step itself)."""
         self._lib.ddc_step_n(self._h, n)
+
+    def time_steps(self, n: int) -> list[float]:
+        """n cycles inside C++ with the current inputs, each timed: nanoseconds per cycle."""
+        out = (_D * max(1, n))()
+        self._lib.ddc_time_steps(self._h, n, out)
+        return out[:n]
 
 
 def controller_class(program: ir.Program, library: Path) -> type[CppController]:

@@ -1,0 +1,1 @@
+"""Benchmarks behind `dd-designer bench NAME`: one module per benchmark (see backend/cli/bench.py)."""

@@ -1,0 +1,166 @@
+"""`dd-designer bench codegen`: generation time per target, C++ compile time, cost of one cycle.
+
+Targets (issue 3): the goalkeeper's cycle under 2 us in C++ and under 100 us in Python (medians
+over 100,000 cycles), every target of a synthetic 1,000-processor model generated in under 2 s.
+The C++ cycle is timed inside C++ (the step alone); the ctypes call of the simulator's wrapper,
+with its sensor copying, is reported separately.
+"""
+
+from __future__ import annotations
+
+import json
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import yaml
+
+from codegen.check import check_document
+from codegen.synthetic import synthetic_model
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+TARGET_US = {"python": 100.0, "cpp": 2.0}
+TARGET_ALL_1000_S = 2.0
+
+
+def _targets() -> list[str]:
+    try:
+        from codegen.project import TARGETS
+    except ImportError:
+        return ["python", "cpp"]
+    return list(TARGETS)
+
+
+def _renderer(target: str):
+    try:
+        from codegen.project import renderer
+    except ImportError:
+        import importlib
+
+        return importlib.import_module(f"codegen.targets.{target}").render
+    return renderer(target)
+
+
+def _program(name: str):
+    path = EXAMPLES / f"{name}.yaml"
+    result = check_document(yaml.safe_load(path.read_text()), source=str(path), base_dir=EXAMPLES)
+    assert result.ok, f"{path} does not check"
+    return result.program
+
+
+def generation_times(program, repeats: int) -> dict[str, float]:
+    out = {}
+    for target in _targets():
+        render = _renderer(target)
+        times = []
+        for _ in range(repeats):
+            t = time.perf_counter()
+            render(program)
+            times.append(time.perf_counter() - t)
+        out[target] = statistics.median(times) * 1e3
+    return out
+
+
+def compile_time(program) -> float:
+    """Seconds for g++ to build the model's shared library from scratch (no cache)."""
+    from codegen.compile import FLAGS, WARNINGS, run_compiler
+    from codegen.targets.cpp import model_files
+
+    files = model_files(program)
+    with tempfile.TemporaryDirectory(prefix="dd-bench-") as tmp:
+        for f in files:
+            (Path(tmp) / f.path).write_text(f.content)
+        sources = [f.path for f in files if f.path.endswith(".cpp")]
+        return run_compiler([*FLAGS, *WARNINGS, "-shared", "-fPIC", *sources, "-o", "lib.so"], Path(tmp))
+
+
+def cycle_costs(program, cycles: int) -> dict[str, float]:
+    from codegen.cpp_controller import load_cpp_controller
+    from codegen.targets.python import load_controller
+    from codegen.verify import Stimulus
+
+    stim = Stimulus(program, seed=1, special_rate=0.0)
+    inputs = [stim.sensors() for _ in range(256)]
+    python = load_controller(program)()
+    cpp = load_cpp_controller(program)()
+    clock = time.perf_counter_ns
+    py, ct = [], []
+    for i in range(cycles):
+        s = inputs[i & 255]
+        t = clock()
+        python.step(s)
+        py.append(clock() - t)
+    for i in range(cycles):
+        s = inputs[i & 255]
+        t = clock()
+        cpp.step(s)
+        ct.append(clock() - t)
+    inner = cpp.time_steps(cycles)
+    t = clock()
+    cpp.step_n(cycles)
+    batch = (clock() - t) / cycles
+    out = {
+        "python_us": statistics.median(py) / 1e3,
+        "cpp_us": statistics.median(inner) / 1e3,
+        "cpp_batch_mean_us": batch / 1e3,
+        "cpp_ctypes_us": statistics.median(ct) / 1e3,
+    }
+    out["ratio"] = out["python_us"] / out["cpp_us"] if out["cpp_us"] else float("inf")
+    out["ctypes_overhead_us"] = out["cpp_ctypes_us"] - out["cpp_us"]
+    return out
+
+
+def measure(cycles: int, synthetic: int) -> dict:
+    models = {
+        name: _program(name)
+        for name in ("goalkeeper", "field_player")
+        if (EXAMPLES / f"{name}.yaml").exists()
+    }
+    doc = synthetic_model(synthetic)
+    result = check_document(doc)
+    assert result.ok, "the synthetic model must check clean"
+    generation = {name: generation_times(p, 5) for name, p in models.items()}
+    generation[f"synthetic{synthetic}"] = generation_times(result.program, 1)
+    return {
+        "generation_ms": generation,
+        "all_targets_synthetic_s": sum(generation[f"synthetic{synthetic}"].values()) / 1e3,
+        "compile_s": {"goalkeeper": compile_time(models["goalkeeper"])},
+        "cycle": cycle_costs(models["goalkeeper"], cycles),
+        "cycles": cycles,
+    }
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("codegen", help="code generation speed, C++ compile time, cost of one cycle")
+    p.add_argument("--cycles", type=int, default=100_000, help="cycles timed per target (default 100,000)")
+    p.add_argument("--synthetic", type=int, default=1000, help="processors of the synthetic model")
+    p.add_argument("--json", action="store_true", help="print the figures as JSON")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    print("generating, compiling and timing ...", file=sys.stderr)
+    r = measure(args.cycles, args.synthetic)
+    if args.json:
+        print(json.dumps(r, indent=2))
+        return 0
+    targets = _targets()
+    print("generation time (ms)")
+    print(f"  {'model':<18}" + "".join(f"{t:>10}" for t in targets))
+    for name, row in r["generation_ms"].items():
+        print(f"  {name:<18}" + "".join(f"{row.get(t, float('nan')):>10.1f}" for t in targets))
+    print(
+        f"  all targets, synthetic model: {r['all_targets_synthetic_s']:.2f} s (target < {TARGET_ALL_1000_S:g} s)"
+    )
+    print(f"C++ compile time (goalkeeper library): {r['compile_s']['goalkeeper']:.2f} s")
+    c = r["cycle"]
+    print(f"goalkeeper cycle, median of {r['cycles']:,}:")
+    print(f"  python {c['python_us']:8.2f} us   (target < {TARGET_US['python']:g} us)")
+    print(
+        f"  c++    {c['cpp_us']:8.3f} us   (target < {TARGET_US['cpp']:g} us; batch mean {c['cpp_batch_mean_us']:.3f} us)"
+    )
+    print(f"  ratio  {c['ratio']:8.1f} x")
+    print(f"  c++ through ctypes (sensors in, step, actuators out): {c['cpp_ctypes_us']:.2f} us")
+    return 0
