@@ -9,7 +9,7 @@ import importlib
 import sys
 
 # Modules of this package that provide subcommands, in the order `--help` lists them.
-COMMANDS = ["check", "schedule", "generate", "serve", "db", "users", "sim", "view"]
+COMMANDS = ["check", "schedule", "generate", "verify", "bench", "serve", "db", "users", "sim", "view"]
 
 
 def build_parser() -> argparse.ArgumentParser:
