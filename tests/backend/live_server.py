@@ -14,6 +14,7 @@ import uvicorn
 
 from backend.core.db import Database
 from backend.crud import users
+from backend.monitoring.transport import BoundedSendBufferProtocol
 from tests.backend.conftest import PASSWORD
 
 
@@ -26,8 +27,9 @@ class LiveServer:
             port=0,
             log_level="warning",
             lifespan="on",
-            # the sans-I/O websockets implementation: the legacy one is deprecated (a warning, an error here)
-            ws="websockets-sansio",
+            # uvicorn's sans-I/O websockets (the legacy one is deprecated: a warning, an error here)
+            # with a bounded kernel send buffer, as the service runs it
+            ws=BoundedSendBufferProtocol,
         )
         self.server = uvicorn.Server(config)
         self.thread = threading.Thread(target=self.server.run, name="uvicorn", daemon=True)

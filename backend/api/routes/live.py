@@ -32,7 +32,7 @@ from backend.documents import DocumentError, enforce_limits
 from backend.jobs.service import TERMINAL, snapshot
 from backend.models import Model, User
 from backend.monitoring.frames import FrameError, parse_frames, robot_widths
-from backend.monitoring.hub import RunConflict
+from backend.monitoring.hub import MAX_BATCH, RunConflict
 
 router = APIRouter()
 
@@ -262,9 +262,17 @@ async def live_validation(websocket: WebSocket, model_id: int) -> None:
 # --- monitoring: watch a run --------------------------------------------------------------------
 
 
+def _int_param(websocket: WebSocket, name: str, default: int, low: int, high: int) -> int:
+    try:
+        return max(low, min(high, int(websocket.query_params.get(name, default))))
+    except ValueError:
+        return default
+
+
 @router.websocket("/ws/runs/{name}")
 async def watch_run(websocket: WebSocket, name: str) -> None:
-    """The monitor description, then batches of frames (backend/monitoring/frames.py), then the end."""
+    """The monitor description, then batches of frames (backend/monitoring/frames.py), then the end.
+    `?max_batch=N` (1..50) caps the frames per message for a client that wants them in small bites."""
     hub = get_hub(websocket.app)
     settings = websocket.app.state.settings
 
@@ -280,10 +288,11 @@ async def watch_run(websocket: WebSocket, name: str) -> None:
     ok, run = await _open(websocket, allowed)
     if not ok:
         return
+    max_batch = _int_param(websocket, "max_batch", MAX_BATCH, 1, MAX_BATCH)
     subscriber = run.subscribe(hub.queue_frames)
 
     async def send_loop():
-        while (message := await subscriber.next_message()) is not None:
+        while (message := await subscriber.next_message(max_batch)) is not None:
             await websocket.send_text(message)
 
     try:
@@ -334,14 +343,17 @@ async def ingest(websocket: WebSocket, name: str) -> None:
                 text = message.get("text")
                 if text is None:
                     raise FrameError("send JSON text messages")
-                data = json.loads(text, parse_constant=_no_constants)
+                try:
+                    data = json.loads(text, parse_constant=_no_constants)
+                except ValueError as exc:
+                    raise FrameError(f"not a JSON message: {exc}") from None
                 if run.description is None:
                     robot_widths(data)
                     run.describe(data)
                     continue
                 for frame in parse_frames(data, run.widths):
                     run.publish(frame)
-            except (FrameError, ValueError) as exc:
+            except FrameError as exc:
                 errors += 1
                 if errors > MAX_INGEST_ERRORS:
                     await websocket.close(code=1008, reason="too many malformed messages")
