@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from markupsafe import Markup
+from markupsafe import Markup, escape
 
 from codegen.document import ProcessorKind
 from codegen.ir import Program
@@ -220,22 +220,22 @@ def _vertical(a: Node, b: Node) -> tuple[str, tuple[float, float]]:
 
 
 def svg(program: Program, layout: dict | None = None) -> Markup:
-    """The inline SVG of the hypergraph; boxes link to the processors' sections (#p-NAME)."""
+    """The inline SVG of the hypergraph; boxes link to the processors' sections (#p-NAME).
+
+    Built from plain strings (Markup.format is slow at 1,000 processors): every name goes
+    through `escape`, every coordinate is a formatted number.
+    """
     nodes, edges = build(program, layout)
     width = max(n.x + (n.w if not n.is_signal else 90) for n in nodes.values()) + MARGIN
     height = max(n.y + (n.h if not n.is_signal else 10) for n in nodes.values()) + MARGIN + ROW
     out = [
-        Markup(
-            '<svg xmlns="http://www.w3.org/2000/svg" class="hypergraph" role="img" '
-            'viewBox="0 0 {w:.0f} {h:.0f}" width="{w:.0f}" height="{h:.0f}">'
-        ).format(w=width, h=height),
-        Markup("<title>Hypergraph of model {}</title>").format(program.name),
-        Markup("<style>{}</style>").format(Markup(STYLE)),
-        Markup(
-            '<defs><marker id="arrow" viewBox="0 0 10 10" refX="9" refY="5" markerWidth="7" '
-            'markerHeight="7" orient="auto-start-reverse"><path d="M0,0 L10,5 L0,10 z" fill="#555"/>'
-            "</marker></defs>"
-        ),
+        '<svg xmlns="http://www.w3.org/2000/svg" class="hypergraph" role="img" '
+        f'viewBox="0 0 {width:.0f} {height:.0f}" width="{width:.0f}" height="{height:.0f}">',
+        f"<title>Hypergraph of model {escape(program.name)}</title>",
+        f"<style>{STYLE}</style>",
+        '<defs><marker id="arrow" viewBox="0 0 10 10" refX="9" refY="5" markerWidth="7" '
+        'markerHeight="7" orient="auto-start-reverse"><path d="M0,0 L10,5 L0,10 z" fill="#555"/>'
+        "</marker></defs>",
     ]
     for e in edges:
         a, b = nodes[e.source], nodes[e.target]
@@ -247,53 +247,28 @@ def svg(program: Program, layout: dict | None = None) -> Markup:
             d, (mx, my) = _curve(a.right(), b.left(), back)
         label = ", ".join(e.states[:3]) + (f", +{len(e.states) - 3}" if len(e.states) > 3 else "")
         out.append(
-            Markup(
-                '<g class="edge{cls}"><title>{src} → {dst}: {all}</title>'
-                '<path d="{d}" marker-end="url(#arrow)"/>'
-                '<text x="{mx:.1f}" y="{my:.1f}">{label}</text></g>'
-            ).format(
-                cls=" back" if back else "",
-                src=a.label,
-                dst=b.label,
-                all=", ".join(e.states),
-                d=d,
-                mx=mx,
-                my=my - 3,
-                label=label,
-            )
+            f'<g class="edge{" back" if back else ""}"><title>{escape(a.label)} → {escape(b.label)}: '
+            f'{escape(", ".join(e.states))}</title><path d="{d}" marker-end="url(#arrow)"/>'
+            f'<text x="{mx:.1f}" y="{my - 3:.1f}">{escape(label)}</text></g>'
         )
     for n in sorted(nodes.values(), key=lambda n: (n.order, n.id)):
+        label = escape(n.label)
         if n.is_signal:
             anchor, dx = ("end", -9) if n.kind == "sensor" else ("start", 9)
             out.append(
-                Markup(
-                    '<g class="signal {kind}"><title>{kind} {label}</title>'
-                    '<circle cx="{x:.1f}" cy="{y:.1f}" r="5"/>'
-                    '<text x="{tx:.1f}" y="{ty:.1f}" text-anchor="{anchor}">{label}</text></g>'
-                ).format(kind=n.kind, label=n.label, x=n.x, y=n.y, tx=n.x + dx, ty=n.y + 4, anchor=anchor)
+                f'<g class="signal {n.kind}"><title>{n.kind} {label}</title>'
+                f'<circle cx="{n.x:.1f}" cy="{n.y:.1f}" r="5"/>'
+                f'<text x="{n.x + dx:.1f}" y="{n.y + 4:.1f}" text-anchor="{anchor}">{label}</text></g>'
             )
             continue
-        href = "#superposition" if n.kind == "superposition" else f"#p-{n.id}"
+        href = "#superposition" if n.kind == "superposition" else f"#p-{escape(n.id)}"
+        cx, note = n.x + n.w / 2, escape(n.note)
         out.append(
-            Markup(
-                '<a href="{href}"><g class="box" data-processor="{id}"><title>{label}: {note}</title>'
-                '<rect x="{x:.1f}" y="{y:.1f}" width="{w:.1f}" height="{h:.1f}" rx="6" fill="{fill}"/>'
-                '<text x="{cx:.1f}" y="{t1:.1f}" text-anchor="middle" class="name">{label}</text>'
-                '<text x="{cx:.1f}" y="{t2:.1f}" text-anchor="middle" class="kind">{note}</text></g></a>'
-            ).format(
-                href=href,
-                id=n.id,
-                label=n.label,
-                note=n.note,
-                x=n.x,
-                y=n.y,
-                w=n.w,
-                h=n.h,
-                fill=COLORS.get(n.kind, "#fff"),
-                cx=n.x + n.w / 2,
-                t1=n.y + 17,
-                t2=n.y + 32,
-            )
+            f'<a href="{href}"><g class="box" data-processor="{escape(n.id)}"><title>{label}: {note}</title>'
+            f'<rect x="{n.x:.1f}" y="{n.y:.1f}" width="{n.w:.1f}" height="{n.h:.1f}" rx="6" '
+            f'fill="{COLORS.get(n.kind, "#fff")}"/>'
+            f'<text x="{cx:.1f}" y="{n.y + 17:.1f}" text-anchor="middle" class="name">{label}</text>'
+            f'<text x="{cx:.1f}" y="{n.y + 32:.1f}" text-anchor="middle" class="kind">{note}</text></g></a>'
         )
-    out.append(Markup("</svg>"))
-    return Markup("\n").join(out)
+    out.append("</svg>")
+    return Markup("\n".join(out))

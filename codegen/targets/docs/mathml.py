@@ -7,7 +7,7 @@ Every text that reaches the markup goes through `escape`.
 
 from __future__ import annotations
 
-import math as _math
+import math as libm
 
 from markupsafe import Markup, escape
 
@@ -83,9 +83,9 @@ def number(value: int | float | bool) -> tuple[str, int]:
     if isinstance(value, bool):
         return f"<mi>{'true' if value else 'false'}</mi>", ATOM
     if isinstance(value, float):
-        if _math.isnan(value):
+        if libm.isnan(value):
             return "<mi>NaN</mi>", ATOM
-        if _math.isinf(value):
+        if libm.isinf(value):
             return ("<mi>∞</mi>", ATOM) if value > 0 else ("<mrow><mo>−</mo><mi>∞</mi></mrow>", UNARY_PREC)
         text = str(int(value)) if value.is_integer() and abs(value) < 1e15 else repr(value)
     else:
@@ -193,9 +193,13 @@ def target(t: ir.Target) -> str:
     return identifier(t.name, indices, dot=t.kind == "deriv")
 
 
-def math(markup: str, display: bool = True) -> Markup:
+def _math(markup: str, display: bool = True) -> str:
     mode = ' display="block"' if display else ""
-    return Markup(f'<math xmlns="http://www.w3.org/1998/Math/MathML"{mode}>{markup}</math>')
+    return f'<math xmlns="http://www.w3.org/1998/Math/MathML"{mode}>{markup}</math>'
+
+
+def math(markup: str, display: bool = True) -> Markup:
+    return Markup(_math(markup, display))
 
 
 def equation(left: str, right: str, relation: str = "=") -> Markup:
@@ -204,52 +208,52 @@ def equation(left: str, right: str, relation: str = "=") -> Markup:
 
 def body(stmts: tuple[ir.Stmt, ...]) -> Markup:
     """A processor body as an HTML list: one block equation per assignment, control flow in words."""
-    if not stmts:
-        return Markup("")
-    return Markup('<ol class="eqs">') + Markup("").join(_stmt(s) for s in stmts) + Markup("</ol>")
+    return Markup(_body(stmts))
 
 
-def _line(s: ir.Stmt) -> Markup:
-    return Markup('<span class="ln" title="line {0} of the code">{0}</span>').format(s.line)
+# Plain strings from here on (Markup.format is slow on a 1,000-processor model): every text
+# from the IR is a number or goes through escape() on its way in.
+def _body(stmts: tuple[ir.Stmt, ...]) -> str:
+    return '<ol class="eqs">' + "".join(_stmt(s) for s in stmts) + "</ol>" if stmts else ""
 
 
-def _stmt(s: ir.Stmt) -> Markup:
-    item = Markup('<li data-line="{}">').format(s.line) + _line(s)
+def _kw(word: str) -> str:
+    return f'<span class="kw">{word}</span> '
+
+
+def _stmt(s: ir.Stmt) -> str:
+    line = int(s.line)
+    item = f'<li data-line="{line}"><span class="ln" title="line {line} of the code">{line}</span>'
     if isinstance(s, ir.Assign):
-        return item + equation(target(s.target), expr(s.value)[0]) + Markup("</li>")
+        return f"{item}{_math(f'<mrow>{target(s.target)}<mo>=</mo>{expr(s.value)[0]}</mrow>')}</li>"
     if isinstance(s, ir.Local):
         value = expr(s.init)[0] if s.init is not None else number(False if s.type.base == "bool" else 0)[0]
-        note = Markup('<span class="note">local {}</span>').format(str(s.type))
-        return item + equation(identifier(s.name), value) + note + Markup("</li>")
+        eq = _math(f"<mrow>{identifier(s.name)}<mo>=</mo>{value}</mrow>")
+        return f'{item}{eq}<span class="note">local {escape(str(s.type))}</span></li>'
     if isinstance(s, ir.If):
-        out = (
-            item + Markup('<span class="kw">if</span> ') + math(expr(s.cond)[0], display=False) + body(s.then)
-        )
+        out = item + _kw("if") + _math(expr(s.cond)[0], display=False) + _body(s.then)
         otherwise = s.otherwise
         while len(otherwise) == 1 and isinstance(otherwise[0], ir.If):
             inner = otherwise[0]
-            out += Markup('<span class="kw">else if</span> ') + math(expr(inner.cond)[0], display=False)
-            out += body(inner.then)
+            out += _kw("else if") + _math(expr(inner.cond)[0], display=False) + _body(inner.then)
             otherwise = inner.otherwise
         if otherwise:
-            out += Markup('<span class="kw">else</span>') + body(otherwise)
-        return out + Markup("</li>")
+            out += _kw("else") + _body(otherwise)
+        return out + "</li>"
     if isinstance(s, ir.For):
         cmp = "≤" if s.inclusive else "&lt;"
-        step = f"<mi>{escape(s.var)}</mi><mo>+=</mo>{number(s.step)[0]}"
-        head = f"<mrow><mi>{escape(s.var)}</mi><mo>=</mo>{number(s.start)[0]}<mo>;</mo>"
-        head += f"<mi>{escape(s.var)}</mi><mo>{cmp}</mo>{number(s.stop)[0]}<mo>;</mo>{step}</mrow>"
-        out = item + Markup('<span class="kw">for</span> ') + math(head, display=False)
-        out += Markup('<span class="note">{} iterations</span>').format(s.trips)
-        return out + body(s.body) + Markup("</li>")
+        var = f"<mi>{escape(s.var)}</mi>"
+        head = f"<mrow>{var}<mo>=</mo>{number(s.start)[0]}<mo>;</mo>"
+        head += f"{var}<mo>{cmp}</mo>{number(s.stop)[0]}<mo>;</mo>{var}<mo>+=</mo>{number(s.step)[0]}</mrow>"
+        note = f'<span class="note">{int(s.trips)} iterations</span>'
+        return item + _kw("for") + _math(head, display=False) + note + _body(s.body) + "</li>"
     if isinstance(s, ir.While):
-        out = item + Markup('<span class="kw">while</span> ') + math(expr(s.cond)[0], display=False)
-        out += Markup('<span class="note">at most {} iterations</span>').format(s.bound)
-        return out + body(s.body) + Markup("</li>")
+        note = f'<span class="note">at most {int(s.bound)} iterations</span>'
+        return item + _kw("while") + _math(expr(s.cond)[0], display=False) + note + _body(s.body) + "</li>"
     if isinstance(s, ir.Break):
-        return item + Markup('<span class="kw">break</span></li>')
+        return item + '<span class="kw">break</span></li>'
     if isinstance(s, ir.Continue):
-        return item + Markup('<span class="kw">continue</span></li>')
+        return item + '<span class="kw">continue</span></li>'
     raise TypeError(f"no MathML for {type(s).__name__}")
 
 
