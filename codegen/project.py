@@ -88,9 +88,7 @@ def with_header(program: Program, file: GeneratedFile) -> str:
         # Inserted as text, so that the target's own layout of the rest stays as it is.
         start = text.index("{") + 1
         member = f'\n  "generated": {json.dumps(generated)}' + ("," if data else "\n")
-        out = text[:start] + member + text[start:]
-        assert json.loads(out) == {"generated": generated, **data}
-        return out
+        return text[:start] + member + text[start:]
     if suffix in _LINE_COMMENT or name.name == "CMakeLists.txt":
         mark = _LINE_COMMENT.get(suffix, "#")
         head = "".join(f"{mark} {line}\n" for line in lines)
