@@ -148,18 +148,22 @@ def cast_fans(ox, oy, centre, half, cos_beam, sin_beam, segments, normals, circl
     spread = np.arcsin(np.minimum(circles[:, 2] / np.sqrt(d2), 1.0))
     middle = _wrap(np.arctan2(wy, wx) - centre)
     lo_c = np.where(c > 0.0, middle - spread, 4.0)  # an origin inside: its own body
+    # Pairs in one flat list: first all (origin, segment), then all (origin, circle).
     first, count = _beam_range(
-        np.concatenate([lo, lo_c], axis=1), np.concatenate([hi, middle + spread], axis=1), half, beams
+        np.concatenate([lo.ravel(), lo_c.ravel()]),
+        np.concatenate([hi.ravel(), (middle + spread).ravel()]),
+        half,
+        beams,
     )
-    pair, robot, beam = _enumerate(first, count)
-    ray = robot * beams + beam
-    qx = np.concatenate([qx_s, wx], axis=1).ravel()[pair]
-    qy = np.concatenate([qy_s, wy], axis=1).ravel()[pair]
+    origin = np.concatenate([np.repeat(np.arange(n), ns), np.repeat(np.arange(n), len(circles))])
+    pair, ray = _enumerate(first, count, origin * beams)
+    qx = np.concatenate([qx_s.ravel(), wx.ravel()])[pair]
+    qy = np.concatenate([qy_s.ravel(), wy.ravel()])[pair]
     dot = qx * cos_beam.ravel()[ray] + qy * sin_beam.ravel()[ray]
-    is_line = pair % (ns + len(circles)) < ns
-    cc = np.concatenate([np.zeros((n, ns)), c], axis=1).ravel()[pair]
+    line = pair < n * ns
+    cc = np.concatenate([np.zeros(n * ns), c.ravel()])[pair]
     with np.errstate(divide="ignore"):
-        t = np.where(is_line, 1.0 / dot, dot - np.sqrt(np.maximum(dot * dot - cc, 0.0)))
+        t = np.where(line, 1.0 / dot, dot - np.sqrt(np.maximum(dot * dot - cc, 0.0)))
     out = np.full(n * beams, max_range)
     np.minimum.at(out, ray, np.where(t >= 0.0, t, max_range))
     return out.reshape(n, beams)
@@ -181,13 +185,11 @@ def _beam_range(lo, hi, half, beams):
     return first.astype(np.int64), count.astype(np.int64)
 
 
-def _enumerate(first, count):
-    """(pair, origin, beam) for every beam of every (origin, obstacle) pair with count > 0."""
-    flat_count = count.ravel()
-    pairs = np.flatnonzero(flat_count)
-    c = flat_count[pairs]
+def _enumerate(first, count, base):
+    """(pair, ray) for every beam of every pair with count > 0; ray = base[pair] + beam index."""
+    pairs = np.flatnonzero(count)
+    c = count[pairs]
     pair = np.repeat(pairs, c)
-    # Within a run of one pair, beam = first + position in the run.
-    shift = np.repeat(np.cumsum(c) - c - first.ravel()[pairs], c)
-    beam = np.arange(len(pair)) - shift
-    return pair, pair // count.shape[1], beam
+    # Within the run of one pair, the ray is base + first + the position in the run.
+    shift = np.repeat(np.cumsum(c) - c - first[pairs] - base[pairs], c)
+    return pair, np.arange(len(pair)) - shift
