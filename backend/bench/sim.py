@@ -70,10 +70,10 @@ def measure(controller: str, seconds: float = 20.0, scenario: str = "match-4v4")
 
     engine.sensors.read = timed_read
     clocks["controllers"][0] = 0.0  # construction and the first reset are not part of a cycle
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     while engine.step():
         pass
-    wall = time.perf_counter() - start
+    wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
     assert engine.fault is None, f"the benchmark match faulted: {engine.fault}"
     cycles = engine.cycle
     per = 1e6 / cycles
@@ -88,6 +88,9 @@ def measure(controller: str, seconds: float = 20.0, scenario: str = "match-4v4")
         "wall_s": wall,
         "realtime_factor": cycles * engine.dt / wall,
         "us_per_cycle": wall * per,
+        # CPU time of this process: what one core gives when the machine is shared.
+        "cpu_s": cpu,
+        "realtime_factor_cpu": cycles * engine.dt / cpu if cpu > 0 else None,
         **parts,
         "target_realtime_factor": TARGETS[controller],
     }
@@ -137,13 +140,15 @@ def run(args) -> int:
         print(json.dumps(rows, indent=2))
         return 0
     print(
-        f"{'controller':>10} {'x real time':>12} {'us/cycle':>9} {'world':>7} {'sensors':>8} {'ctrl':>7} {'engine':>7}"
+        f"{'controller':>10} {'x real time':>11} {'(cpu)':>8} {'us/cycle':>9} {'world':>7}"
+        f" {'sensors':>8} {'readings':>9} {'ctrl':>7} {'engine':>7}"
     )
     for r in rows:
+        missed = "!" if r["realtime_factor"] < r["target_realtime_factor"] else " "
         print(
-            f"{r['controller']:>10} {r['realtime_factor']:>8.1f} x{'' if r['realtime_factor'] >= r['target_realtime_factor'] else '!':1}"
-            f" {r['us_per_cycle']:>9.0f} {r['world_us']:>7.0f} {r['sensors_us']:>8.0f} {r['readings_us']:>9.0f}"
-            f" {r['controllers_us']:>7.0f} {r['engine_us']:>7.0f}"
+            f"{r['controller']:>10} {r['realtime_factor']:>8.1f} x{missed} {r['realtime_factor_cpu']:>6.1f} x"
+            f" {r['us_per_cycle']:>9.0f} {r['world_us']:>7.0f} {r['sensors_us']:>8.0f}"
+            f" {r['readings_us']:>9.0f} {r['controllers_us']:>7.0f} {r['engine_us']:>7.0f}"
         )
     r0 = rows[0]
     print(f"{r0['robots']} robots, laser {r0['laser_beams']} beams, 20 ms cycle; '!' marks a missed target")

@@ -17,3 +17,4 @@ def test_speed_of_the_match_splits_a_cycle_into_its_parts(controller):
     assert parts == pytest.approx(r["us_per_cycle"])
     assert r["engine_us"] > 0
     assert r["realtime_factor"] == pytest.approx(20e3 / r["us_per_cycle"])
+    assert r["cpu_s"] > 0 and r["realtime_factor_cpu"] == pytest.approx(0.4 / r["cpu_s"])
