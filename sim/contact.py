@@ -30,7 +30,10 @@ class StaticCapsules:
     def push_out(self, p: np.ndarray, radius: float, touch: float = 0.0):
         """Move points p (M, 2) of circles with `radius` out of every capsule, in place.
 
-        Returns (moved anything, touching: within `touch` of a capsule) for each point.
+        Returns (how: 0 nothing moved, 1 moved and settled, 2 moved and to be checked again;
+        touching: within `touch` of a capsule, per point). "Settled": every moved point was pushed
+        out of one capsule only and no other one is within the push distance, so that the push
+        cannot have made a new overlap with a wall or post.
         """
         wx = p[:, 0:1] - self.a[:, 0]
         wy = p[:, 1:2] - self.a[:, 1]
@@ -42,11 +45,14 @@ class StaticCapsules:
         touching = (d < reach + touch).any(axis=1)
         pen = reach - d
         if not (pen > 1e-12).any():
-            return False, touching
+            return 0, touching
         k = np.maximum(pen, 0.0) / np.maximum(d, 1e-12)
         p[:, 0] += (k * dx).sum(axis=1)
         p[:, 1] += (k * dy).sum(axis=1)
-        return True, touching
+        deepest = np.maximum(pen.max(axis=1, keepdims=True), 0.0)
+        close = (pen > -deepest - 1e-9).sum(axis=1)  # capsules within the push distance
+        settled = (close[deepest[:, 0] > 1e-12] <= 1).all()
+        return (1 if settled else 2), touching
 
 
 def separate_pairs(p: np.ndarray, radius: float, touch: float = 0.0):

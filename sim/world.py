@@ -132,20 +132,20 @@ class World:
         r, touch = self.radius, BUMPER_RANGE
         p = self.pose[idx, :2]
         touching = np.zeros(len(idx), dtype=bool)
-        # Robots near a wall or post now stay the only candidates during this step: the pushes
-        # below move a robot far less than the margin of the box test.
         rows = np.flatnonzero(self._robot_capsules.near(p))
         for _ in range(iterations):
-            moved = False
+            how = 0
             if len(rows):
                 q = p[rows]
-                moved, near_static = self._robot_capsules.push_out(q, r, touch)
+                how, near_static = self._robot_capsules.push_out(q, r, touch)
                 p[rows] = q
                 touching[rows] |= near_static
             pushed, near_robot = separate_pairs(p, r, touch)
             touching |= near_robot
-            if not (moved or pushed):
-                break
+            if not pushed and how < 2:
+                break  # nothing moved, or one wall each and no robot: no overlap is left
+            if pushed:  # robots pushed by others may have come near a wall
+                rows = np.flatnonzero(self._robot_capsules.near(p))
         self.pose[idx, :2] = p
         self.bumper[idx] = touching
 
@@ -237,7 +237,7 @@ class World:
         p = pos.reshape(1, 2).copy()
         if self._ball_capsules.near(p)[0]:
             for _ in range(4):  # a corner may need more than one push
-                if not self._ball_capsules.push_out(p, rb)[0]:
+                if self._ball_capsules.push_out(p, rb)[0] < 2:
                     break
         return p[0]
 

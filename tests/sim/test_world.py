@@ -3,6 +3,7 @@ import math
 import numpy as np
 import pytest
 
+from sim.geometry import closest_on_segments
 from sim.world import World
 
 from .conftest import run
@@ -140,3 +141,28 @@ def test_inactive_robots_neither_move_nor_collide(make_world):
 def test_world_keeps_team_names(field, platform):
     world = World(field, platform, [[0, 0, 0], [1, 1, 0]], [0, 1], ["blue", "yellow"])
     assert world.team_names == ["blue", "yellow"] and world.n == 2
+
+
+def test_a_crowd_driving_at_random_never_overlaps_walls_posts_or_each_other(make_world):
+    rng = np.random.default_rng(5)
+    poses = [
+        [x, y, a]
+        for x, y, a in zip(
+            np.linspace(3.0, 4.2, 10), rng.uniform(-2, 2, 10), rng.uniform(-3, 3, 10), strict=True
+        )
+    ]
+    world = make_world(poses)
+    posts = world.posts
+    for _ in range(300):
+        world.step(np.column_stack([rng.uniform(-2, 2, 10), rng.uniform(-6, 6, 10), np.zeros(10)]))
+        p = world.pose[:, :2]
+        d = np.hypot(p[:, None, 0] - p[None, :, 0], p[:, None, 1] - p[None, :, 1])
+        np.fill_diagonal(d, np.inf)
+        assert d.min() >= 2 * world.radius - 1e-6
+        to_posts = np.hypot(p[:, None, 0] - posts[:, 0], p[:, None, 1] - posts[:, 1]) - posts[:, 2]
+        assert to_posts.min() >= world.radius - 1e-6
+        _, _, to_walls = closest_on_segments(p[:, 0], p[:, 1], world.segments)
+        assert to_walls.min() >= world.radius - 1e-6
+        inside_field = (np.abs(p[:, 0]) < 4.5) & (np.abs(p[:, 1]) < 2.5)
+        in_goal = (np.abs(p[:, 0]) < 5.1) & (np.abs(p[:, 1]) < 1.0)
+        assert (inside_field | in_goal).all()
