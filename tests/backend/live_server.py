@@ -14,8 +14,8 @@ import uvicorn
 
 from backend.core.db import Database
 from backend.crud import users
+from backend.models import User
 from backend.monitoring.transport import BoundedSendBufferProtocol
-from tests.backend.conftest import PASSWORD
 
 
 class LiveServer:
@@ -68,11 +68,13 @@ class LiveServer:
 
 
 def token_for(db: Database, name: str, *, admin: bool = False) -> str:
-    """Create user `name` and give back a personal API token of theirs."""
+    """Create user `name` and give back a personal API token of theirs. The user has no password
+    (hashing one with argon2 takes most of a second, and these tests sign in by token only)."""
     with db.session(write=True) as session:
-        user = users.create_user(session, name, PASSWORD, is_admin=admin)
-        _token, secret = users.create_token(session, user, "tests")
+        user = User(name=name, password_hash="!no password", is_admin=admin)
+        session.add(user)
         session.commit()
+        _token, secret = users.create_token(session, user, "tests")
     return secret
 
 

@@ -6,12 +6,15 @@ from __future__ import annotations
 import hashlib
 import io
 import json
+import time
 import zipfile
 
 import pytest
 import yaml
 from websockets.sync.client import connect
 
+from backend.crud import models as crud_models
+from backend.crud import users
 from backend.jobs.service import STOPPED
 from backend.jobs.spec import RESTARTED
 from backend.models import Job
@@ -44,6 +47,17 @@ def create_model(client, document: dict, name: str = "keeper") -> dict:
     return response.json()
 
 
+def stored_model(db, owner: str, document: dict, name: str) -> dict:
+    """A model stored directly, without the checker's run on save (seconds for thousands of
+    processors); the jobs check it themselves."""
+    with db.session(write=True) as session:
+        user = users.get_by_name(session, owner)
+        model, revision = crud_models.create_model(
+            session, name=name, document=document, message="", author=user, check=None
+        )
+        return {"id": model.id, "head": revision.id}
+
+
 def auth(client) -> dict[str, str]:
     """The client's Authorization header alone (httpx's defaults include Connection: keep-alive)."""
     return {"Authorization": client.headers["authorization"]}
@@ -57,8 +71,8 @@ def finished(client, job_id: int) -> dict:
     return wait_for(done, timeout=60)
 
 
-def test_check_job_runs_in_the_background_and_its_files_download(server, owner):
-    model = create_model(owner, synthetic_model(1000), name="big")
+def test_check_job_runs_in_the_background_and_its_files_download(server, db, owner):
+    model = stored_model(db, "olga", synthetic_model(1000), name="big")
     created = owner.post(f"/api/models/{model['id']}/jobs", json={"kind": "check"})
     assert created.status_code == 202, created.text
     job = created.json()
@@ -127,7 +141,7 @@ def test_a_model_with_errors_fails_its_generate_job_with_the_diagnostics(server,
 
 
 def test_a_job_survives_its_client_going_away(server, db, owner):
-    model = create_model(owner, synthetic_model(1000), name="big")
+    model = stored_model(db, "olga", synthetic_model(1000), name="big")
     token = owner.headers["authorization"].split()[1]
     with server.client(token) as short_lived:
         job = short_lived.post(f"/api/models/{model['id']}/jobs", json={"kind": "check"}).json()
@@ -195,10 +209,16 @@ def test_a_restart_fails_the_jobs_a_previous_server_left_running(app, db, admin,
 
 
 def test_stopping_the_server_fails_the_jobs_it_was_running(app, db):
-    with LiveServer(app) as server, server.client(token_for(db, "olga")) as owner:
-        model = create_model(owner, synthetic_model(3000), name="huge")
-        job = owner.post(f"/api/models/{model['id']}/jobs", json={"kind": "check"}).json()
+    token = token_for(db, "olga")
+    model = stored_model(db, "olga", synthetic_model(3000), name="huge")
+    server = LiveServer(app).start()
+    with server.client(token) as owner:
+        # Checking and generating every target of 3,000 processors takes many seconds.
+        job = owner.post(f"/api/models/{model['id']}/jobs", json={"kind": "generate"}).json()
         wait_for(lambda: owner.get(f"/api/jobs/{job['id']}").json()["state"] == "running")
+    start = time.monotonic()
+    server.stop()
+    assert time.monotonic() - start < 5, "the server waited for the job instead of stopping it"
     with db.session() as session:
         row = session.get(Job, job["id"])
         assert row.state == "failed" and row.error == STOPPED
