@@ -91,13 +91,27 @@ def generate(spec: JobSpec, progress: Progress) -> JobOutcome:
 
 
 def build(spec: JobSpec, progress: Progress) -> JobOutcome:
-    """Generate the C++ program and compile it."""
-    _checked(spec.document, spec.revision_hash, progress)
+    """Compile the C++ robot program and the model's shared library (codegen.compile, g++ with
+    a time limit); the binaries become artifacts, the compiler's refusal the failure reason."""
+    result = _checked(spec.document, spec.revision_hash, progress)
     try:
-        from codegen.compile import build as build_program  # noqa: F401
+        from codegen.compile import CompileError, build_library, build_program
     except ImportError as exc:
         raise unavailable(f"the C++ build (codegen.compile: {exc})") from None
-    raise unavailable("the C++ build (codegen.compile has no entry point this service knows)")
+    files, seconds = [], {}
+    try:
+        for fraction, label, build_one in (
+            (0.1, "robot", build_program),
+            (0.55, "libmodel.so", build_library),
+        ):
+            progress(fraction, f"compiling {label}")
+            built = build_one(result.program)
+            seconds[label] = built.seconds
+            files.append(JobFile(label, built.path.read_bytes(), "application/octet-stream"))
+    except CompileError as exc:
+        raise JobFailed(f"the C++ build failed: {exc}") from None
+    # The compile time is 0.0 when the same code was compiled before (codegen.compile's cache).
+    return JobOutcome({"files": [f.name for f in files], "compile_s": seconds}, files)
 
 
 def simulate(spec: JobSpec, progress: Progress) -> JobOutcome:

@@ -12,6 +12,7 @@ previous process left behind, and `recover()` fails them with RESTARTED.
 from __future__ import annotations
 
 import logging
+import math
 import queue
 import threading
 from collections.abc import Callable
@@ -36,6 +37,17 @@ TERMINAL = ("succeeded", "failed")
 STOPPED = "server stopped while the job ran"
 
 
+def json_safe(value: Any) -> Any:
+    """`value` with every non-finite float as None: JSON (and PostgreSQL's json) has no NaN."""
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {str(k): json_safe(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [json_safe(v) for v in value]
+    return value
+
+
 def snapshot(job: Job) -> dict[str, Any]:
     """What a job watcher is told each time the job changes."""
     return {
@@ -48,8 +60,14 @@ def snapshot(job: Job) -> dict[str, Any]:
 
 
 class JobService:
-    def __init__(self, db: Database, executor_factory: Callable[[OnProgress], Executor] = make_executor):
+    def __init__(
+        self,
+        db: Database,
+        executor_factory: Callable[[OnProgress], Executor] = make_executor,
+        on_finished: Callable[[int], None] | None = None,
+    ):
         self.db = db
+        self.on_finished = on_finished  # called (from the writer thread) with each finished job's id
         self.events = JobEvents()
         self._writes: queue.Queue = queue.Queue()
         self._submitted: set[int] = set()
@@ -187,11 +205,14 @@ class JobService:
             if outcome is not None:
                 for file in outcome.files:
                     store_blob(session, file.data, name=file.name, media_type=file.media_type, job_id=job_id)
-                job.state, job.progress, job.result = "succeeded", 1.0, outcome.result
+                job.state, job.progress, job.result = "succeeded", 1.0, json_safe(outcome.result)
                 job.message = f"{job.kind} succeeded, {len(outcome.files)} files"
             else:
-                job.state, job.error, job.result, job.message = "failed", error, partial, error
+                job.state, job.error, job.message = "failed", error, error
+                job.result = json_safe(partial) if partial is not None else None
             job.finished_at = utcnow()
             event = snapshot(job)
         self._submitted.discard(job_id)
         self.events.publish(job_id, event)
+        if self.on_finished is not None:
+            self.on_finished(job_id)

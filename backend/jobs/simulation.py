@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import tempfile
+import time
 from pathlib import Path
 from typing import Any
 
@@ -58,14 +59,20 @@ def _engine(spec: JobSpec, document: dict[str, Any], revision_hash: str, seed: i
 
 
 def describe(engine) -> dict[str, Any]:
-    """The monitor description of a run (the first message of a monitoring stream)."""
+    """The monitor description of a run (the first message of a monitoring stream): per robot its
+    name, team, the generated controller's MONITOR table (as `monitor.states`) and trace width."""
+
+    def monitor(ctrl) -> dict[str, Any]:
+        table = getattr(ctrl, "monitor", None)
+        return {"states": table} if isinstance(table, list) else table or {"states": []}
+
     return {
         "cycle": engine.dt,
         "robots": [
             {
                 "name": f"{engine.scenario.teams[t].name}-{i}",
                 "team": engine.scenario.teams[t].name,
-                "monitor": getattr(ctrl, "monitor", None) or {"states": []},
+                "monitor": monitor(ctrl),
                 "width": len(ctrl.trace()),
             }
             for (t, i, _), ctrl in zip(engine.robots, engine.controllers, strict=True)
@@ -73,29 +80,40 @@ def describe(engine) -> dict[str, Any]:
     }
 
 
-def run_engine(engine, progress: Progress, source=None) -> Any:
-    """Step `engine` to the end, reporting progress and pushing every cycle to `source`
-    (a backend.monitoring.source.MonitorSource) if given."""
-    if source is None:
+def run_engine(engine, progress: Progress, source=None, speed: float = 0.0) -> Any:
+    """Step `engine` to the end, reporting progress and pushing every cycle to `source` (a
+    backend.monitoring.source.MonitorSource) if given, paced at `speed` times real time (0: as
+    fast as it goes; then STREAM_BATCH cycles go in one message)."""
+    if source is None and not speed:
         return engine.run(lambda k, n: progress(k / max(n, 1), f"cycle {k} of {n}"))
-    source.describe(describe(engine))
+    if source is not None:
+        source.describe(describe(engine))
     writer, batch = engine.writer, []
     total = max(engine.total_cycles, 1)
+    per_message = 1 if speed else STREAM_BATCH
+    start = time.perf_counter()
     while engine.step():
-        k = writer.count - 1
-        states = [
-            None if not a else row[:w].tolist()
-            for row, a, w in zip(writer.states[k], writer.active[k], writer.width, strict=True)
-        ]
-        batch.append({"cycle": k, "time": float(writer.time[k]), "states": states})
-        if len(batch) >= STREAM_BATCH:
-            source.frames(batch)
-            batch = []
+        if source is not None:
+            k = writer.count - 1
+            states = [
+                None if not a else row[:w].tolist()
+                for row, a, w in zip(writer.states[k], writer.active[k], writer.width, strict=True)
+            ]
+            batch.append({"cycle": k, "time": float(writer.time[k]), "states": states, "sent": time.time()})
+            if len(batch) >= per_message:
+                source.frames(batch)
+                batch = []
         if engine.cycle % 50 == 0:
             progress(engine.cycle / total, f"cycle {engine.cycle} of {engine.total_cycles}")
+        if speed:
+            time.sleep(max(0.0, start + engine.cycle * engine.dt / speed - time.perf_counter()))
     if batch:
         source.frames(batch)
-    return engine.run()  # already finished: collects the metrics and saves the trace
+    wall = time.perf_counter() - start
+    result = engine.run()  # already finished: this collects the metrics and saves the trace
+    result.metrics["wall_s"] = wall
+    result.metrics["realtime_factor"] = result.metrics["seconds"] / wall if wall > 0 else None
+    return result
 
 
 def simulate(spec: JobSpec, progress: Progress) -> JobOutcome:
@@ -107,7 +125,7 @@ def simulate(spec: JobSpec, progress: Progress) -> JobOutcome:
 
             source = MonitorSource(spec.monitor["url"], key=spec.monitor.get("key"))
         try:
-            result = run_engine(engine, progress, source)
+            result = run_engine(engine, progress, source, float(spec.params.get("speed") or 0.0))
         finally:
             if source is not None:
                 source.close()

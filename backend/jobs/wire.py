@@ -37,6 +37,7 @@ class SimulateParams(Strict):
     controller: Literal["python", "cpp"] = "python"
     team: int = Field(default=0, ge=0, le=1, description="the scenario team that runs this model")
     stream: bool = Field(default=True, description="stream the run to /ws/runs/job-{id} while it runs")
+    speed: float = Field(default=0.0, ge=0, le=1000, description="times real time; 0: as fast as it goes")
 
 
 class BenchmarkParams(Strict):

@@ -9,11 +9,13 @@ import threading
 import time
 
 import pytest
+import yaml
 from websockets.exceptions import ConnectionClosed
 from websockets.sync.client import connect
 
 from backend.monitoring.hub import QUEUE_FRAMES, RunHub
 from backend.monitoring.source import MonitorSource
+from tests.backend.conftest import examples_dir
 from tests.backend.live_server import LiveServer, token_for, wait_for
 
 ROBOTS, WIDTH = 8, 100
@@ -111,22 +113,70 @@ def test_fast_client_gets_every_frame_slow_client_gets_drops_counted(server, app
     assert all(m["dropped"] == 0 for m in fast.messages if m["type"] == "frames")
     assert got[77]["cycle"] == 77 and got[77]["states"] == states(77)
 
-    # The slow client: what it missed is exactly what the counters say, frame for frame.
-    batches = [m for m in slow.messages if m["type"] == "frames"]
-    assert sum(m["dropped"] for m in batches) == batches[-1]["dropped_total"] > 0
-    seen = -1
-    for batch in batches:
-        first = batch["frames"][0]["seq"]
-        assert first == seen + 1 + batch["dropped"]
-        seen = batch["frames"][-1]["seq"]
-        assert [f["seq"] for f in batch["frames"]] == list(range(first, seen + 1))
-    assert len(slow.frames()) + batches[-1]["dropped_total"] == n_frames
+    assert check_slow_watcher(slow, n_frames) > 0
 
     # The server never held more than its bound for either client; for the slow one it got there.
     high = sorted(s.high_water for s in subscribers)
     assert high[-1] == QUEUE_FRAMES and high[0] < QUEUE_FRAMES
     with server.client(token) as client:
         assert client.get("/api/runs").json() == []
+
+
+def check_slow_watcher(slow: Watcher, n_frames: int) -> int:
+    """What the slow client missed is exactly what the counters say, frame for frame; the drops."""
+    batches = [m for m in slow.messages if m["type"] == "frames"]
+    dropped = batches[-1]["dropped_total"]
+    assert sum(m["dropped"] for m in batches) == dropped
+    seen = -1
+    for batch in batches:
+        first = batch["frames"][0]["seq"]
+        assert first == seen + 1 + batch["dropped"]
+        seen = batch["frames"][-1]["seq"]
+        assert [f["seq"] for f in batch["frames"]] == list(range(first, seen + 1))
+    assert len(slow.frames()) + dropped == n_frames
+    return dropped
+
+
+def test_a_simulation_job_streams_its_run_to_a_fast_and_a_slow_client(server, app, db, token):
+    keeper = yaml.safe_load((examples_dir() / "goalkeeper.yaml").read_text())
+    with server.client(token) as client:
+        model = client.post("/api/models", json={"document": keeper}).json()
+        params = {"scenario": "penalty", "seconds": 4.0, "seed": 1, "speed": 1.0}
+        job = client.post(
+            f"/api/models/{model['id']}/jobs", json={"kind": "simulate", "params": params}
+        ).json()
+        assert job["run"] == f"job-{job['id']}"
+        run = app.state.hub.get(job["run"])
+        fast = Watcher(f"{server.ws}/ws/runs/{job['run']}", token)
+        slow = Watcher(f"{server.ws}/ws/runs/{job['run']}", token, delay=0.15)
+        fast.start()
+        slow.start()
+        subscribers = list(wait_for(lambda: len(run.subscribers) == 2 and run.subscribers))
+        [listed] = wait_for(lambda: client.get("/api/runs").json())
+        assert listed["model_id"] == model["id"] and listed["source"] == "job"
+        done = wait_for(
+            lambda: (
+                (j := client.get(f"/api/jobs/{job['id']}").json())["state"] in ("succeeded", "failed") and j
+            ),
+            timeout=60,
+        )
+        slow.delay = 0.0
+        fast.join(timeout=30)
+        slow.join(timeout=30)
+    assert done["state"] == "succeeded", done
+    n_frames = done["result"]["cycles"]
+    assert n_frames == 200 and {a["name"] for a in done["artifacts"]} == {"metrics.json", "trace.npz"}
+    description = fast.messages[0]["description"]
+    assert description["robots"][0]["team"] == "blue"
+    width = description["robots"][0]["width"]
+    assert len(description["robots"][0]["monitor"]["states"]) > 0
+    got = fast.frames()
+    assert [f["seq"] for f in got] == list(range(n_frames))
+    assert [f["cycle"] for f in got] == list(range(n_frames)) and all(
+        len(f["states"][0]) == width for f in got
+    )
+    assert check_slow_watcher(slow, n_frames) > 0
+    assert max(s.high_water for s in subscribers) == QUEUE_FRAMES
 
 
 def test_malformed_ingest_messages_get_an_error_and_the_stream_goes_on(server, token):

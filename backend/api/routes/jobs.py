@@ -41,8 +41,14 @@ def get_jobs(app: FastAPI) -> JobService:
     """The app's job service; made on first use when the app runs without its lifespan."""
     service = getattr(app.state, "jobs", None)
     if service is None:
-        service = app.state.jobs = JobService(app.state.db)
+        service = app.state.jobs = _service(app)
     return service
+
+
+def _service(app: FastAPI) -> JobService:
+    hub = get_hub(app)
+    # A simulation job's run that never got its source (the job failed first) goes with the job.
+    return JobService(app.state.db, on_finished=lambda job_id: hub.close_soon(job_run_name(job_id)))
 
 
 @asynccontextmanager
@@ -50,7 +56,7 @@ async def lifespan(app: FastAPI):
     import asyncio
 
     get_hub(app).loop = asyncio.get_running_loop()
-    service = app.state.jobs = JobService(app.state.db)
+    service = app.state.jobs = _service(app)
     # Whatever is queued or running now was left by a previous server process.
     await asyncio.to_thread(service.recover)
     try:
