@@ -40,7 +40,12 @@ sensors:
     range: [0.0, 8.0]
     doc: laser range scanner, beam i at angle (i - 90) degrees in the robot frame; 8.0 means no echo
     sim: {fov: 3.14159265358979, max_range: 8.0, noise: 0.01, mount: [0.2, 0.0, 0.0]}
-  - {name: ball_seen, type: bool, doc: the vision system sees the ball}
+  - name: ball_seen
+    type: bool
+    doc: the vision system sees the ball
+    # The vision system (ball, goals, robots): an omnidirectional camera, it sees all around
+    # (fov is the half angle), so that a keeper driving along its goal line sees the ball.
+    sim: {fov: 3.14159265358979, max_dist: 9.0, angle_noise: 0.02, dist_noise: 0.03, dropout: 0.03}
   - {name: ball_angle, type: float, unit: rad, range: [-3.1416, 3.1416], doc: bearing theta of the ball in the robot frame}
   - {name: ball_dist, type: float, unit: m, range: [0.0, 20.0], doc: distance from the robot centre to the ball}
   - {name: goal_opp_seen, type: bool, doc: the opponent goal is in view}

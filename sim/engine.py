@@ -114,7 +114,9 @@ class Engine:
         )
         self.world.place_ball(scenario.ball.pos, scenario.ball.vel)
         self.world.active[:] = [r.join <= 0.0 for _, _, r in self.robots]
-        self.sensors = Sensors(self.world, streams["sensors"] if scenario.noise else None)
+        self.sensors = Sensors(
+            self.world, streams["sensors"] if scenario.noise else None, self.platform.vision
+        )
         self.referee = Referee(self.world)
         c = scenario.comm
         self.blackboards = [

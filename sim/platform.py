@@ -10,6 +10,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict
 
 from sim.document import load
+from sim.noise import VisionModel
 
 REPOSITORY = Path(__file__).resolve().parent.parent
 DEFAULT_PLATFORM = REPOSITORY / "platforms" / "gmd-robot.yaml"
@@ -58,6 +59,9 @@ class RobotPlatform:
         self.laser_max = float(laser.sim["max_range"])
         self.laser_noise = float(laser.sim.get("noise", 0.0))
         self.laser_mount = np.array(laser.sim.get("mount", [0.0, 0.0, 0.0]), dtype=np.float64)
+        # The vision system's parameters sit on its first report, `ball_seen`.
+        vision = self.sensors.get("ball_seen")
+        self.vision = VisionModel(**vision.sim) if vision is not None and vision.sim else VisionModel()
 
     def sensor_length(self, name: str) -> int:
         """1 for a scalar sensor, n for `float[n]`."""
