@@ -53,10 +53,11 @@ class Sensors:
         self,
         world: World,
         rng: np.random.Generator | None = None,
-        vision: VisionModel = VisionModel(),
+        vision: VisionModel | None = None,
         odometry: OdometryModel = OdometryModel(),
     ):
         platform = world.platform
+        vision = vision or getattr(platform, "vision", None) or VisionModel()
         unknown = sorted(set(platform.sensors) - IMPLEMENTED)
         if unknown:
             raise ValueError(f"platform {platform.name}: the simulator has no model for sensors {unknown}")

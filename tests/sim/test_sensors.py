@@ -3,7 +3,7 @@ import math
 import numpy as np
 import pytest
 
-from sim.noise import generators
+from sim.noise import VisionModel, generators
 from sim.sensors import Sensors, read_sensors
 
 
@@ -75,9 +75,17 @@ def test_infrared_of_the_goal_keeper_sees_the_back_wall(make_world):
     assert ir[6] == pytest.approx(0.45 - 0.229) and ir[7] == pytest.approx(0.45 - 0.229)
 
 
+NARROW = VisionModel(fov=math.radians(60.0))  # a camera that sees +-60 degrees
+
+
+def test_vision_parameters_come_from_the_platform(platform):
+    entry = platform.sensors["ball_seen"].sim or {}
+    assert platform.vision == VisionModel(**entry)
+
+
 def test_vision_reports_bearing_and_distance_within_the_field_of_view(make_world):
     world = make_world([[0.0, 0.0, 0.0]], ball=(1.0, 1.0))
-    r = read_sensors(world)[0]
+    r = Sensors(world, vision=NARROW).read().robot(0)
     assert (
         r["ball_seen"]
         and r["ball_angle"] == pytest.approx(math.pi / 4)
@@ -86,13 +94,13 @@ def test_vision_reports_bearing_and_distance_within_the_field_of_view(make_world
     assert r["goal_opp_seen"] and r["goal_opp_angle"] == pytest.approx(0.0) and r["goal_opp_dist"] == 4.5
     assert not r["goal_own_seen"] and r["goal_own_dist"] == 0.0
     world = make_world([[0.0, 0.0, 0.0]], ball=(1.0, 2.0))  # 63 degrees: outside +-60
-    r = read_sensors(world)[0]
+    r = Sensors(world, vision=NARROW).read().robot(0)
     assert not r["ball_seen"] and r["ball_angle"] == 0.0
 
 
 def test_vision_loses_a_ball_hidden_behind_another_robot(make_world):
     world = make_world([[0.0, 0.0, 0.0], [1.0, 0.1, 0.0]], team=[0, 1], ball=(2.0, 0.0))
-    first, second = read_sensors(world)
+    first, second = Sensors(world, vision=NARROW).read().robots()
     assert not first["ball_seen"] and second["ball_seen"]
     assert first["robot_seen"] and first["robot_dist"] == pytest.approx(math.hypot(1.0, 0.1))
     assert not second["robot_seen"]  # the first robot is behind it
@@ -139,3 +147,11 @@ def test_bumper_reports_contact(make_world):
     world = make_world([[0.0, 0.0, 0.0]])
     world.step(np.zeros((1, 3)))
     assert read_sensors(world)[0]["bumper"] is False
+
+
+def test_an_all_round_camera_sees_behind_but_not_through_robots(make_world):
+    world = make_world([[0.0, 0.0, 0.0], [-1.0, 0.05, 0.0]], ball=(-2.0, 0.0))
+    first, second = Sensors(world, vision=VisionModel(fov=math.pi)).read().robots()
+    assert second["ball_seen"] and second["ball_angle"] == pytest.approx(math.atan2(-0.05, -1.0))
+    assert not first["ball_seen"]  # the second robot is in the way
+    assert first["robot_seen"] and first["robot_angle"] == pytest.approx(math.atan2(0.05, -1.0))
