@@ -1,4 +1,9 @@
-"""`dd-designer bench sim --speed`: how fast DDSim runs a 4 vs 4 match with every sensor.
+"""`dd-designer bench sim`: two behavior systems against each other over seeds, and with `--speed`
+how fast DDSim runs a 4 vs 4 match with every sensor.
+
+The comparison (sim/benchmark.py) gives each system's mean, spread and 95 % interval of the metric
+(the save rate on a shot suite, goals in a match) and of their paired difference; by default the
+paper's goal keeper against the keeper that stands still, on sim/scenarios/penalty.yaml.
 
 Targets (issue 4): on one core, at the 20 ms cycle, >= 30 x real time with the generated Python
 controllers and >= 150 x with the compiled C++ ones. The time of a cycle is split into the world
@@ -13,7 +18,9 @@ import json
 import sys
 import time
 
+from sim.benchmark import System, compare
 from sim.controllers import controller_factory
+from sim.document import ScenarioError
 from sim.engine import Engine
 from sim.scenario import load_scenario, scenario_path
 
@@ -117,9 +124,18 @@ def cpp_available() -> bool:
 
 
 def register(subparsers) -> None:
-    p = subparsers.add_parser("sim", help="simulator speed: 4 vs 4, all sensors, Python and C++ controllers")
+    p = subparsers.add_parser(
+        "sim", help="compare two behavior systems over seeds; --speed: simulator speed of a 4 vs 4 match"
+    )
     p.add_argument("--speed", action="store_true", help="measure the speed of the 4 vs 4 match")
-    p.add_argument("--seconds", type=float, default=20.0, help="simulated seconds per run (default 20)")
+    p.add_argument("--scenario", default="penalty", help="scenario name or file (default penalty)")
+    p.add_argument("--a", default="examples/goalkeeper.yaml", metavar="MODEL[@P=V,...]", help="system A")
+    p.add_argument("--b", default="examples/standing_keeper.yaml", metavar="MODEL[@P=V,...]", help="system B")
+    p.add_argument("--seeds", type=int, default=5, help="runs per system (default 5)")
+    p.add_argument(
+        "--replace", help="the scenario's model the systems stand in for (default: the first team's)"
+    )
+    p.add_argument("--seconds", type=float, help="simulated seconds per run (speed: default 20)")
     p.add_argument("--controller", choices=["python", "cpp"], action="append", help="only these targets")
     p.add_argument("--json", action="store_true", help="print the figures as JSON")
     p.set_defaults(func=run)
@@ -127,8 +143,8 @@ def register(subparsers) -> None:
 
 def run(args) -> int:
     if not args.speed:
-        print("dd-designer bench sim: only --speed is implemented so far", file=sys.stderr)
-        return 2
+        return run_compare(args)
+    args.seconds = args.seconds or 20.0
     kinds = args.controller or ["python", *(["cpp"] if cpp_available() else [])]
     rows = []
     for i, kind in enumerate(kinds, 1):
@@ -153,6 +169,50 @@ def run(args) -> int:
     r0 = rows[0]
     print(f"{r0['robots']} robots, laser {r0['laser_beams']} beams, 20 ms cycle; '!' marks a missed target")
     print("targets: python >= 30 x real time, cpp >= 150 x")
+    return 0
+
+
+def run_compare(args) -> int:
+    try:
+        a, b = System.parse(args.a), System.parse(args.b)
+    except ValueError as exc:
+        print(f"dd-designer bench sim: {exc}", file=sys.stderr)
+        return 2
+    if args.seeds < 1:
+        print("dd-designer bench sim: --seeds must be at least 1", file=sys.stderr)
+        return 2
+
+    def progress(done: int, total: int, what: str) -> None:
+        print(f"[{done}/{total}] {what}", file=sys.stderr)
+
+    try:
+        out = compare(
+            scenario_path(args.scenario),
+            a,
+            b,
+            args.seeds,
+            replace=args.replace,
+            seconds=args.seconds,
+            progress=progress,
+        )
+    except ScenarioError as exc:
+        print(exc, file=sys.stderr)
+        return 2
+    if args.json:
+        print(json.dumps(out, indent=2))
+        return 0
+    unit = "%" if out["metric"] == "save rate" else " goals"
+    scale = 100.0 if unit == "%" else 1.0
+    print(f"{out['scenario']}: {out['metric']} over {out['seeds']} seeds")
+    for key in ("a", "b", "difference"):
+        r = out[key]
+        name = r.get("system", "A - B")
+        lo, hi = r["ci95"]
+        print(
+            f"  {key:>10}  {r['mean'] * scale:7.1f}{unit}  spread {r['spread'] * scale:5.1f}"
+            f"  95% [{lo * scale:6.1f}, {hi * scale:6.1f}]  {name}"
+        )
+    print(f"  verdict: {out['verdict']}")
     return 0
 
 
