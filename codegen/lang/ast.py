@@ -9,6 +9,8 @@ from dataclasses import dataclass, field
 class Node:
     line: int = field(kw_only=True)
     column: int = field(kw_only=True)
+    # Nesting depth of the subtree, set by the parser: later passes recurse, so it is bounded.
+    depth: int = field(default=1, kw_only=True, compare=False, repr=False)
 
 
 # Expressions

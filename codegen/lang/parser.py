@@ -59,22 +59,13 @@ def _pos(item) -> dict:
     return {"line": item.line, "column": item.column}
 
 
-# Depths are kept beside the nodes while one parse runs (the nodes have slots and stay small).
-_DEPTHS: dict[int, int] = {}
-
-
-def _d(item) -> int:
-    return _DEPTHS.get(id(item), 0)
-
-
 class _Builder(Transformer):
     """Lark callbacks: each rule alias of grammar.lark becomes one syntax tree node."""
 
     def _node(self, node, *children):
-        depth = 1 + max((_d(c) for c in children if c is not None), default=0)
-        if depth > MAX_DEPTH:
+        node.depth = 1 + max((c.depth for c in children if isinstance(c, ast.Node)), default=0)
+        if node.depth > MAX_DEPTH:
             raise _TooDeep(node)
-        _DEPTHS[id(node)] = depth
         return node
 
     # expressions
@@ -246,5 +237,3 @@ def parse(code: str) -> ParseResult:
         )
     except UnexpectedInput as exc:
         return ParseResult(None, (_syntax_error(exc),))
-    finally:
-        _DEPTHS.clear()
