@@ -18,6 +18,13 @@ class StaticCapsules:
         self.radius = np.concatenate([np.zeros(len(seg)), posts[:, 2]])
         length2 = (self.e * self.e).sum(axis=1)
         self.inv_length2 = np.where(length2 > 0, 1.0 / np.where(length2 > 0, length2, 1.0), 0.0)
+        # The way out for a centre exactly on a capsule's axis: the segment's left normal (+x for a post).
+        length = np.sqrt(length2)
+        self.fallback = np.where(
+            (length > 0)[:, None],
+            np.column_stack([-self.e[:, 1], self.e[:, 0]]) / np.maximum(length, 1e-300)[:, None],
+            [1.0, 0.0],
+        )
         end = self.a + self.e
         grow = (self.radius + margin)[:, None]
         self.lo = np.minimum(self.a, end) - grow
@@ -47,6 +54,11 @@ class StaticCapsules:
         if not (pen > 1e-12).any():
             return 0, touching
         k = np.maximum(pen, 0.0) / np.maximum(d, 1e-12)
+        on_axis = d < 1e-12
+        if on_axis.any():  # the direction (dx, dy) is lost: use the fallback, unit length
+            k = np.where(on_axis, np.maximum(pen, 0.0), k)
+            dx = np.where(on_axis, self.fallback[:, 0], dx)
+            dy = np.where(on_axis, self.fallback[:, 1], dy)
         p[:, 0] += (k * dx).sum(axis=1)
         p[:, 1] += (k * dy).sum(axis=1)
         deepest = np.maximum(pen.max(axis=1, keepdims=True), 0.0)
@@ -66,6 +78,11 @@ def separate_pairs(p: np.ndarray, radius: float, touch: float = 0.0):
     if not (pen > 1e-12).any():
         return False, touching
     k = 0.5 * np.maximum(pen, 0.0) / np.maximum(d, 1e-12)
+    together = d < 1e-12
+    if together.any():  # two at the same place: apart along x, the higher index to +x
+        order = np.sign(np.arange(len(p))[:, None] - np.arange(len(p))[None, :])
+        k = np.where(together, 0.5 * pen, k)
+        dx = np.where(together, order, dx)
     p[:, 0] += (k * dx).sum(axis=1)
     p[:, 1] += (k * dy).sum(axis=1)
     return True, touching

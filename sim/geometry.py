@@ -19,7 +19,7 @@ def cast(ox, oy, dx, dy, segments: np.ndarray, circles: np.ndarray, max_range: f
     """
     ox, oy, dx, dy = (np.asarray(a, dtype=np.float64)[..., None] for a in (ox, oy, dx, dy))
     best = np.full(np.broadcast_shapes(ox.shape, dx.shape)[:-1], max_range, dtype=np.float64)
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         if len(segments):
             ax, ay = segments[:, 0], segments[:, 1]
             ex, ey = segments[:, 2] - ax, segments[:, 3] - ay
@@ -66,7 +66,7 @@ def sweep_point(p, v, segments: np.ndarray, normals: np.ndarray, circles: np.nda
     px, py = p
     vx, vy = v
     best, normal, which = INF, None, 0
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         if len(segments):
             s0 = (px - segments[:, 0]) * normals[:, 0] + (py - segments[:, 1]) * normals[:, 1]
             vn = vx * normals[:, 0] + vy * normals[:, 1]
@@ -138,7 +138,7 @@ def cast_fans(ox, oy, centre, half, cos_beam, sin_beam, segments, normals, circl
     )
     h = ax * normals[:, 0] + ay * normals[:, 1]  # signed distance of the segment's line
     lo[np.abs(h) < 1e-12] = 4.0  # seen edge-on: no beam (4 rad is outside any fan)
-    with np.errstate(divide="ignore", invalid="ignore"):  # h = 0: edge-on, not used
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # h = 0: edge-on, not used
         # Along a beam d, the line is at t = h / (d . n) = 1 / (d . n / h).
         qx_s, qy_s = normals[:, 0] / h, normals[:, 1] / h
     # Circles: the angle they cover.
@@ -162,7 +162,7 @@ def cast_fans(ox, oy, centre, half, cos_beam, sin_beam, segments, normals, circl
     dot = qx * cos_beam.ravel()[ray] + qy * sin_beam.ravel()[ray]
     line = pair < n * ns
     cc = np.concatenate([np.zeros(n * ns), c.ravel()])[pair]
-    with np.errstate(divide="ignore"):
+    with np.errstate(divide="ignore", over="ignore"):
         t = np.where(line, 1.0 / dot, dot - np.sqrt(np.maximum(dot * dot - cc, 0.0)))
     out = np.full(n * beams, max_range)
     np.minimum.at(out, ray, np.where(t >= 0.0, t, max_range))
