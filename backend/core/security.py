@@ -10,9 +10,10 @@ from __future__ import annotations
 import hashlib
 import secrets
 
-from argon2 import PasswordHasher
+from argon2 import Parameters, PasswordHasher
 from argon2.exceptions import InvalidHashError, VerificationError
 
+# argon2-cffi's default: RFC 9106's low-memory profile (argon2id, 64 MiB, 3 passes).
 _hasher = PasswordHasher()
 
 # Prefix of personal API tokens, so that a token pasted in the wrong place is recognisable.
@@ -31,11 +32,19 @@ def verify_password(password_hash: str, password: str) -> bool:
 
 
 # Verified against when the user does not exist, so that a login takes as long either way.
-_DUMMY_HASH = hash_password(secrets.token_urlsafe(16))
+_dummy_hash = hash_password(secrets.token_urlsafe(16))
 
 
 def verify_dummy(password: str) -> None:
-    verify_password(_DUMMY_HASH, password)
+    verify_password(_dummy_hash, password)
+
+
+def use_parameters(parameters: Parameters) -> None:
+    """Hash new passwords with other argon2 parameters (tests use argon2.profiles.CHEAPEST).
+    Existing hashes carry their own parameters and still verify."""
+    global _hasher, _dummy_hash
+    _hasher = PasswordHasher.from_parameters(parameters)
+    _dummy_hash = hash_password(secrets.token_urlsafe(16))
 
 
 def new_token(prefix: str = "") -> str:

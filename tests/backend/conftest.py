@@ -18,10 +18,12 @@ from pathlib import Path
 from urllib.parse import quote
 
 import pytest
+from argon2 import profiles
 from sqlalchemy import create_engine, text
 from starlette.exceptions import StarletteDeprecationWarning
 
 from backend.app import create_app
+from backend.core import security
 from backend.core.config import REPO_ROOT, Settings
 from backend.core.db import Database, make_engine, normalize_url, upgrade
 from backend.crud import users
@@ -31,6 +33,9 @@ with warnings.catch_warnings():
     # starlette asks for httpx2, which is not a dependency of this project (yet); httpx works.
     warnings.simplefilter("ignore", StarletteDeprecationWarning)
     from starlette.testclient import TestClient
+
+# Real argon2id hashes, at the cheapest cost: the suite creates hundreds of users.
+security.use_parameters(profiles.CHEAPEST)
 
 PG_URL = os.environ.get("DD_TEST_POSTGRES_URL")
 PG_SKIP_REASON = "DD_TEST_POSTGRES_URL is not set: the PostgreSQL variant of the service tests is skipped"
