@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 import yaml
-from hypothesis import given, settings
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from codegen import ir
@@ -17,6 +17,7 @@ from codegen.check import check_document
 from codegen.targets.docs import diagram, mathml, render
 from codegen.targets.protocol import layout as protocol_layout
 from codegen.types import BOOL, FLOAT, INT
+from tests.codegen.random_models import models as random_models
 
 REPO = Path(__file__).resolve().parents[2]
 MATHML = "{http://www.w3.org/1998/Math/MathML}"
@@ -415,3 +416,23 @@ def test_index_html_is_balanced(model):
     assert parser.problems == [] and parser.stack == []
     assert html.count("<script") == 0 and "<style>" in html  # self-contained, no script
     assert not re.search(r'(src|href)="(?!#)', html)  # nothing loaded from elsewhere, links are anchors
+
+
+# --- property: any valid model documents -----------------------------------------------------
+
+
+@pytest.mark.slow
+@settings(max_examples=4, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(random_models())  # a few seconds per model to draw: a handful of them
+def test_any_valid_model_gets_balanced_html_and_well_formed_mathml_and_svg(doc):
+    result = check_document(doc, base_dir=REPO / "examples")
+    assert result.ok, [str(d) for d in result.diagnostics]
+    html, md = (f.content for f in render(result.program))
+    parser = _TagBalance()
+    parser.feed(html)
+    parser.close()
+    assert parser.problems == [] and parser.stack == []
+    assert len(maths(html)) >= len(result.program.processors)
+    svg_of(html)
+    for p in result.program.processors:
+        assert f'id="p-{p.name}"' in html and f". {p.name}\n" in md
