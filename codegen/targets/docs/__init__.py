@@ -55,6 +55,25 @@ def _range(r) -> str:
     return f"[{r[0]:g}, {r[1]:g}]" if r else ""
 
 
+def _value(v: object) -> str:
+    """A parameter or initial value as the equation language writes it: true, 3, 0.5."""
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    return repr(v) if isinstance(v, float) else str(v)
+
+
+def _initial(init, t=None) -> str:
+    """The initial value of a state or static: zero (false) when none is given."""
+    if init is None:
+        return "false" if t is not None and t.base == "bool" else "0"
+    if isinstance(init, tuple):
+        values = [_value(c.value) for c in init]
+        if len(set(values)) == 1:
+            return f"{values[0]} (each)"
+        return "[" + ", ".join(values[:6]) + (", …]" if len(values) > 6 else "]")
+    return _value(init.value)
+
+
 @dataclass
 class ProcessorView:
     processor: ir.Processor
@@ -128,6 +147,8 @@ def _environment(autoescape: bool) -> Environment:
     env.filters["md"] = _md
     env.filters["fence"] = _fence
     env.filters["range"] = _range
+    env.filters["value"] = _value
+    env.filters["initial"] = _initial
     return env
 
 
