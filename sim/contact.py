@@ -9,6 +9,8 @@ import numpy as np
 
 from sim.field import Obstacles
 
+SLOP = 1e-7  # m: pushed-apart bodies end this far beyond touching
+
 
 class StaticCapsules:
     def __init__(self, obstacles: Obstacles, margin: float):
@@ -53,10 +55,11 @@ class StaticCapsules:
         pen = reach - d
         if not (pen > 1e-12).any():
             return 0, touching
-        k = np.maximum(pen, 0.0) / np.maximum(d, 1e-12)
+        # Out to a hair beyond contact (SLOP), so that pushes from several sides settle quickly.
+        k = np.where(pen > 0.0, pen + SLOP, 0.0) / np.maximum(d, 1e-12)
         on_axis = d < 1e-12
         if on_axis.any():  # the direction (dx, dy) is lost: use the fallback, unit length
-            k = np.where(on_axis, np.maximum(pen, 0.0), k)
+            k = np.where(on_axis, np.maximum(pen, 0.0) + SLOP, k)
             dx = np.where(on_axis, self.fallback[:, 0], dx)
             dy = np.where(on_axis, self.fallback[:, 1], dy)
         p[:, 0] += (k * dx).sum(axis=1)
@@ -77,11 +80,11 @@ def separate_pairs(p: np.ndarray, radius: float, touch: float = 0.0):
     pen = 2 * radius - d
     if not (pen > 1e-12).any():
         return False, touching
-    k = 0.5 * np.maximum(pen, 0.0) / np.maximum(d, 1e-12)
+    k = 0.5 * np.where(pen > 0.0, pen + SLOP, 0.0) / np.maximum(d, 1e-12)
     together = d < 1e-12
     if together.any():  # two at the same place: apart along x, the higher index to +x
         order = np.sign(np.arange(len(p))[:, None] - np.arange(len(p))[None, :])
-        k = np.where(together, 0.5 * pen, k)
+        k = np.where(together, 0.5 * (pen + SLOP), k)
         dx = np.where(together, order, dx)
     p[:, 0] += (k * dx).sum(axis=1)
     p[:, 1] += (k * dy).sum(axis=1)

@@ -123,7 +123,7 @@ class World:
         self.pose[:, 1] += u * dt * np.sin(mid)
         self.pose[:, 2] = wrap(self.pose[:, 2] + w * dt)
 
-    def _separate_robots(self, iterations: int = 40) -> None:
+    def _separate_robots(self, iterations: int = 60) -> None:
         """Push robots out of walls, posts and each other until nothing overlaps."""
         idx = np.flatnonzero(self.active)
         self.bumper[:] = False
