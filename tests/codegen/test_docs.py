@@ -193,9 +193,13 @@ def test_every_statement_and_expression_kind_renders():
     assert "trunc" in team  # int division truncates toward zero
     assert "<mi>mates</mi><mo>.</mo>" in team and "<mo>⌊</mo>" in team and "<mo>⌈</mo>" in team
     assert "<msup>" in team and "<mi>π</mi>" in team and "<mi>∞</mi>" in team
-    assert "x ← x + CYCLE · x'" not in team  # the text form is for Markdown only
     md = render(program)[1].content
-    assert "`x ← x + CYCLE · x'`" in md
+    assert r"- $`x \leftarrow x + \Delta t \cdot \dot{x}`$" in md
+    assert (
+        r"- (3) $`\mathit{near} = \operatorname{trunc}\left(\frac{\left|\mathrm{mates}.\mathit{dist}\right|}{K}\right) \bmod 3`$"
+        in md
+    )
+    assert "- (7) for $`i = 0;" in md and "  - (8) if $`i = 1`$:" in md and "    - (8) continue" in md
 
 
 def _a(name: str) -> ir.Ref:

@@ -16,7 +16,7 @@ from codegen import __version__, ir
 from codegen.document import ProcessorKind, StateClass
 from codegen.ir import Program
 from codegen.targets import GeneratedFile
-from codegen.targets.docs import diagram, mathml
+from codegen.targets.docs import diagram, latex, mathml
 from codegen.targets.protocol.layout import HEADER_SIZE
 from codegen.targets.protocol.layout import layout as protocol_layout
 
@@ -81,7 +81,8 @@ class ProcessorView:
     reason: str
     title: str
     equations: Markup
-    euler: list[tuple[str, Markup]] = field(default_factory=list)
+    formulas: list[str]  # the same as Markdown list lines with LaTeX
+    euler: list[tuple[str, Markup]] = field(default_factory=list)  # (LaTeX, MathML)
 
 
 def _context(program: Program, layout: dict | None) -> dict:
@@ -104,11 +105,10 @@ def _context(program: Program, layout: dict | None) -> dict:
             reason,
             KIND_TITLES[p.kind] + (f", level {p.level}" if p.kind is ProcessorKind.HIGHER_ACTIVATION else ""),
             mathml.body(p.body),
+            latex.body(p.body),
         )
         view.euler = [
-            (f"{i.name} ← {i.name} + CYCLE · {i.name}'", mathml.euler_step(i))
-            for i in program.integrations
-            if i.processor == p.name
+            (latex.euler_step(i), mathml.euler_step(i)) for i in program.integrations if i.processor == p.name
         ]
         processors.append(view)
     proto = protocol_layout(program)
@@ -125,7 +125,9 @@ def _context(program: Program, layout: dict | None) -> dict:
         "readers": readers,
         "processors": processors,
         "schedule": list(enumerate(program.schedule, 1)),
-        "superposition": [(s, mathml.superposition(s)) for s in program.superposition],
+        "superposition": [
+            (s, mathml.superposition(s), latex.superposition(s)) for s in program.superposition
+        ],
         "superposition_position": sp_position,
         "superposition_reason": sp_reason,
         "protocol": proto,
