@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 
 from codegen import ir
 from codegen.check import check_document
-from codegen.targets.docs import diagram, mathml, render
+from codegen.targets.docs import diagram, latex, mathml, render
 from codegen.targets.protocol import layout as protocol_layout
 from codegen.types import BOOL, FLOAT, INT
 from tests.codegen.random_models import models as random_models
@@ -380,11 +380,17 @@ def _extend(children):
 
 @settings(max_examples=300, deadline=None)
 @given(st.recursive(_leaf, _extend, max_leaves=12))
-def test_any_expression_is_well_formed_mathml_with_balanced_parentheses(e):
+def test_any_expression_is_well_formed_mathml_and_balanced_latex(e):
     markup, _ = mathml.expr(e)
     root = ET.fromstring(str(mathml.math(markup)))
     ops = [el.text for el in root.iter(f"{MATHML}mo")]
     assert ops.count("(") == ops.count(")")
+    tex, _ = latex.expr(e)
+    depth = 0
+    for ch in tex:
+        depth += {"{": 1, "}": -1}.get(ch, 0)
+        assert depth >= 0, tex
+    assert depth == 0 and tex.count(r"\left") == tex.count(r"\right"), tex
 
 
 class _TagBalance(HTMLParser):
