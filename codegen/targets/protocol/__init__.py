@@ -41,6 +41,8 @@ def render(program: Program) -> list[GeneratedFile]:
         "version_hex": f"0x{lay.version:08X}",
         "size": lay.size,
         "fields": lay.fields,
+        # Traceability: the processor that writes each public state.
+        "writers": {st.name: st.writer or "the platform" for st in program.public},
         "body_format": lay.body_format,
         "field_table": [
             {"name": f.name, "type": f.type, "offset": f.offset, "size": f.size} for f in lay.fields
