@@ -176,6 +176,13 @@ class World:
         idx = np.flatnonzero(self.active)
         robots = self.pose[idx, :2]
         reach = self.radius + rb
+        if self._rolls_freely(pos, vel, robots, reach):
+            speed = math.hypot(vel[0], vel[1])
+            if speed > 0.0:
+                vel *= max(speed - ph.rolling_decel * dt, 0.0) / speed
+                self.ball[:2] = pos + vel * dt
+                self.ball[2:] = vel
+            return
         # Robots that moved into the ball push it out in front of them.
         d = np.hypot(robots[:, 0] - pos[0], robots[:, 1] - pos[1])
         for j in np.flatnonzero(d < reach):
@@ -231,6 +238,14 @@ class World:
         else:
             vel[:] = 0.0  # trapped: too many bounces in one step
         self.ball[:2], self.ball[2:] = pos, vel
+
+    def _rolls_freely(self, pos, vel, robots, reach) -> bool:
+        """Nothing within reach of the ball's path in this step (the common case: one quick test)."""
+        end = pos + vel * self.dt
+        lo, hi = np.minimum(pos, end) - 1e-9, np.maximum(pos, end) + 1e-9
+        if ((self._static_lo <= hi) & (self._static_hi >= lo)).all(axis=1).any():
+            return False
+        return not len(robots) or _point_segment_distance(robots, pos, end).min() > reach + 1e-6
 
     def _out_of_walls(self, pos: np.ndarray, rb: float) -> np.ndarray:
         """A ball pushed into a wall or post by a robot is put back on the field side."""
