@@ -121,3 +121,14 @@ def test_robots_join_and_leave_and_their_mates_see_it(tmp_path):
     active = read_trace(result.trace_path)["active"]
     assert active[:25, 1].sum() == 0 and active[25:, 1].all() and active[50:, 2].sum() == 0
     assert recorders[1].count == 50 and recorders[2].count == 50
+
+
+def test_the_2020_field_plays_too():
+    blue = team("blue", [[-8.5, 0.0, -math.pi / 2]])
+    yellow = team("yellow", [[6.0, 3.0, math.pi]])
+    scenario, field = make_scenario(
+        [blue, yellow], field="msl-2020", ball={"pos": [7.5, 0.5], "vel": [6.0, 0.0]}
+    )
+    assert field.name == "msl-2020" and field.goal_of("yellow").line_x == 9.0
+    result = Engine(scenario, field, lambda t, i: Constant()).run()
+    assert result.metrics["score"] == {"blue": 1, "yellow": 0}
