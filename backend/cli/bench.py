@@ -5,7 +5,7 @@ Each module in BENCHES has `register(subparsers)` adding its parser and setting 
 
 import importlib
 
-BENCHES = ["check", "codegen", "sim"]
+BENCHES = ["check", "codegen", "sim", "service"]
 
 
 def register(subparsers) -> None:

@@ -71,6 +71,7 @@ class JobService:
         self.events = JobEvents()
         self._writes: queue.Queue = queue.Queue()
         self._submitted: set[int] = set()
+        self._stopping = False
         self._writer = threading.Thread(target=self._write_loop, name="dd-job-writer", daemon=True)
         self._writer.start()
         self.executor = executor_factory(self._on_progress)
@@ -93,6 +94,7 @@ class JobService:
 
     def close(self) -> None:
         """Stop the executor (running jobs are abandoned), then fail what did not finish."""
+        self._stopping = True  # from here, a job that dies with its worker was stopped by us
         self.executor.shutdown()
         self._writes.put(None)
         self._writer.join(timeout=10)
@@ -192,10 +194,13 @@ class JobService:
         except CancelledError:
             error = STOPPED
         except BrokenProcessPool:
-            error = "the worker process running the job died"
+            error = STOPPED if self._stopping else "the worker process running the job died"
         except Exception as exc:
-            logger.exception("job %s raised", job_id)
-            error = f"the job raised {type(exc).__name__}: {exc}"
+            if self._stopping:
+                error = STOPPED
+            else:
+                logger.exception("job %s raised", job_id)
+                error = f"the job raised {type(exc).__name__}: {exc}"
         with self.db.begin() as session:
             job = session.get(Job, job_id)
             if job is None or job.state not in UNFINISHED:

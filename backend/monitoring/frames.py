@@ -29,6 +29,8 @@ import json
 import math
 from typing import Any
 
+import numpy as np
+
 MAX_ROBOTS = 64
 MAX_WIDTH = 100_000
 MAX_FRAMES_PER_MESSAGE = 1_000
@@ -92,9 +94,16 @@ def _frame(frame: Any, widths: list[int], where: str) -> dict[str, Any]:
             continue
         if not isinstance(row, list) or len(row) != width:
             raise FrameError(f"{where}.states[{r}] must be null or a list of {width} numbers")
-        for v in row:
-            if not _number(v):
-                raise FrameError(f"{where}.states[{r}] holds {v!r}, not a finite number")
+        # numpy checks a row in microseconds (a Python loop over 8 x 230 values costs milliseconds
+        # at 50 Hz); a string, null, list or huge integer in the row gives a non-numeric dtype.
+        try:
+            values = np.array(row)
+            good = values.dtype.kind in "fiub" and values.ndim == 1 and bool(np.isfinite(values).all())
+        except (ValueError, TypeError):  # ragged: a list inside the row
+            good = False
+        if not good:
+            bad = next((v for v in row if not _number(v) or abs(v) > 2**63), "?")
+            raise FrameError(f"{where}.states[{r}] holds {bad!r}, not a finite number")
     sent = frame.get("sent")
     if sent is not None and not _number(sent):
         raise FrameError(f"{where}.sent must be a number (Unix seconds) when given")

@@ -23,7 +23,10 @@ class MonitorSource:
         if key:
             url += ("&" if "?" in url else "?") + "key=" + quote(key)
         headers = {"Authorization": f"Bearer {token}"} if token else None
-        self.ws = connect(url, additional_headers=headers, open_timeout=open_timeout, max_size=None)
+        # uncompressed: the service does not offer permessage-deflate on monitoring paths anyway
+        self.ws = connect(
+            url, additional_headers=headers, open_timeout=open_timeout, max_size=None, compression=None
+        )
 
     def describe(self, description: dict[str, Any]) -> None:
         self.ws.send(json.dumps(description))

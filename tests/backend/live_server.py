@@ -15,7 +15,7 @@ import uvicorn
 from backend.core.db import Database
 from backend.crud import users
 from backend.models import User
-from backend.monitoring.transport import BoundedSendBufferProtocol
+from backend.monitoring.transport import MonitoringProtocol
 
 
 class LiveServer:
@@ -29,7 +29,7 @@ class LiveServer:
             lifespan="on",
             # uvicorn's sans-I/O websockets (the legacy one is deprecated: a warning, an error here)
             # with a bounded kernel send buffer, as the service runs it
-            ws=BoundedSendBufferProtocol,
+            ws=MonitoringProtocol,
         )
         self.server = uvicorn.Server(config)
         self.thread = threading.Thread(target=self.server.run, name="uvicorn", daemon=True)
