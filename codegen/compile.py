@@ -86,10 +86,13 @@ def _build(files: list[GeneratedFile], sources: list[str], output: str, extra: l
 
 
 def build_library(program: ir.Program) -> Build:
-    """The model's C ABI as a shared library (`ddc_*` functions, see <model>_capi.cpp)."""
+    """The model's C ABI as a shared library (`ddc_*` functions, see <model>_capi.cpp).
+
+    The sources compile as one translation unit (the headers are parsed once: half the time)."""
     files = model_files(program)
-    sources = [f.path for f in files if f.path.endswith(".cpp")]
-    return _build(files, sources, "libmodel.so", ["-shared", "-fPIC"])
+    unity = "".join(f'#include "{f.path}"\n' for f in files if f.path.endswith(".cpp"))
+    files.append(GeneratedFile("_library.cpp", unity))
+    return _build(files, ["_library.cpp"], "libmodel.so", ["-shared", "-fPIC"])
 
 
 def build_program(program: ir.Program) -> Build:
