@@ -11,6 +11,8 @@ Into the service (`/ws/ingest/{name}`, from a source):
    as `{"frames": [FRAME, ...]}`. A malformed message gets `{"type": "error", "error": TEXT}` back
    and is skipped; the stream goes on.
 
+Into the service over TCP (DD_INGEST_PORT, the C++ robot program's `--monitor` stream): see tcp.py.
+
 Out of the service (`/ws/runs/{name}`, to each client):
 1. `{"type": "describe", "run": NAME, "description": DESCRIPTION}` (the source's description),
 2. batches `{"type": "frames", "run": NAME, "dropped": D, "dropped_total": DT, "frames": [FRAME, ...]}`,

@@ -4,7 +4,9 @@ and a slow client at once; the run list; malformed ingest messages; refused conn
 from __future__ import annotations
 
 import json
+import math
 import socket
+import struct
 import threading
 import time
 
@@ -232,3 +234,35 @@ def test_hub_drops_oldest_frames_of_a_full_queue_and_counts_them():
         assert await sub.next_message() is None
 
     asyncio.run(scenario())
+
+
+def test_the_robot_programs_tcp_monitoring_stream_becomes_a_run(app, db, monkeypatch):
+    """The C++ robot's `--monitor HOST:PORT` format: "DDMN", version, cycle, n, n doubles."""
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    monkeypatch.setenv("DD_INGEST_PORT", str(port))
+    token = token_for(db, "sam")
+    with LiveServer(app) as server:
+        robot = socket.create_connection(("127.0.0.1", port))
+
+        def frame(k: int) -> bytes:
+            return struct.pack("<4sIII", b"DDMN", 1, k, 3) + struct.pack("<3d", k, 0.5, -1.0)
+
+        robot.sendall(frame(0))
+        run = wait_for(lambda: app.state.hub.get("robot-127.0.0.1"))
+        watcher = Watcher(f"{server.ws}/ws/runs/robot-127.0.0.1", token)
+        watcher.start()
+        wait_for(lambda: len(run.subscribers) == 1)
+        for k in range(1, 6):
+            robot.sendall(frame(k))
+        robot.sendall(struct.pack("<4sIII", b"DDMN", 1, 6, 3) + struct.pack("<3d", math.nan, 0, 0))  # skipped
+        robot.sendall(frame(7))
+        wait_for(lambda: run.seq == 7)
+        robot.close()
+        watcher.join(timeout=30)
+    assert watcher.messages[0]["description"]["robots"] == [{"name": "robot-127.0.0.1", "width": 3}]
+    got = watcher.frames()
+    assert [f["cycle"] for f in got] == [1, 2, 3, 4, 5, 7]
+    assert got[0]["states"] == [[1.0, 0.5, -1.0]]
+    assert watcher.messages[-1]["type"] == "end"

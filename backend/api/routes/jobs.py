@@ -55,13 +55,19 @@ def _service(app: FastAPI) -> JobService:
 async def lifespan(app: FastAPI):
     import asyncio
 
-    get_hub(app).loop = asyncio.get_running_loop()
+    from backend.monitoring import tcp
+
+    hub = get_hub(app)
+    hub.loop = asyncio.get_running_loop()
     service = app.state.jobs = _service(app)
     # Whatever is queued or running now was left by a previous server process.
     await asyncio.to_thread(service.recover)
+    app.state.tcp_ingest = await tcp.start(hub)
     try:
         yield
     finally:
+        if app.state.tcp_ingest is not None:
+            app.state.tcp_ingest.close()
         await asyncio.to_thread(service.close)
         app.state.jobs = None
 
