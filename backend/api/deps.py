@@ -59,6 +59,18 @@ def get_optional_user(
     _cookie: Annotated[str | None, Depends(cookie_scheme)],  # declared for the OpenAPI security scheme
 ) -> User | None:
     """The user the request authenticates as, None without credentials; 401 for bad credentials."""
+    try:
+        return _authenticate(request, session, bearer)
+    finally:
+        # End the lookup's transaction. On SQLite a writer's transaction holds the write lock from its
+        # first statement; the handler may run the checker before it writes (save) or never write
+        # (validate), and must not keep other writers waiting meanwhile.
+        session.commit()
+
+
+def _authenticate(
+    request: Request, session: Session, bearer: HTTPAuthorizationCredentials | None
+) -> User | None:
     if bearer is not None:
         token = session.scalar(select(ApiToken).where(ApiToken.token_hash == token_hash(bearer.credentials)))
         if token is None:

@@ -100,3 +100,41 @@ def test_one_client_wins_a_new_branch(server, admin, model, db):
     assert sorted(status for status, _ in results) == [201] + [409] * (CLIENTS - 1)
     with db.session() as session:
         assert session.query(Revision).filter_by(branch="race").count() == 1
+
+
+def test_a_slow_check_does_not_hold_up_other_saves(admin, model, monkeypatch):
+    """On SQLite a writing transaction holds the database's write lock: the checker must run outside
+    one, else a long validation (or a save's check) would make every other save wait for it."""
+    import codegen.check
+
+    real_check = codegen.check.check_document
+    release = threading.Event()
+    entered = threading.Event()
+
+    def check(document, **kwargs):
+        if document.get("name") == "slow":
+            entered.set()
+            assert release.wait(30)
+        return real_check(document, **kwargs)
+
+    monkeypatch.setattr(codegen.check, "check_document", check)
+    with ThreadPoolExecutor(2) as pool:
+        slow_validate = pool.submit(admin.post, "/api/validate", json={"document": sample_document("slow")})
+        slow_save = pool.submit(
+            admin.post,
+            f"/api/models/{model['id']}/revisions",
+            json={"base": model["head"], "document": sample_document("slow"), "branch": "slow"},
+        )
+        assert entered.wait(10)
+        time.sleep(0.2)  # both slow requests are inside the checker now
+        started = time.monotonic()
+        quick = admin.post(
+            f"/api/models/{model['id']}/revisions",
+            json={"base": model["head"], "document": sample_document()},
+        )
+        elapsed = time.monotonic() - started
+        release.set()
+        assert quick.status_code == 201
+        assert elapsed < 5, f"a save waited {elapsed:.1f} s for a running check"
+        assert slow_validate.result().status_code == 200
+        assert slow_save.result().status_code == 201
