@@ -141,6 +141,18 @@ def simulate(spec: JobSpec, progress: Progress) -> JobOutcome:
     return JobOutcome(result.metrics, files)
 
 
+def summarize(runs: list[dict]) -> dict[str, Any]:
+    """Means over seeds: the save rate of on-target shots (None without shots) and goals per team."""
+    on_target = sum(m["shots"]["on_target"] for m in runs)
+    saved = sum(m["shots"]["saved"] for m in runs)
+    teams = sorted({team for m in runs for team in m["score"]})
+    return {
+        "runs": len(runs),
+        "save_rate": saved / on_target if on_target else None,
+        "goals": {team: sum(m["score"].get(team, 0) for m in runs) / len(runs) for team in teams},
+    }
+
+
 def benchmark(spec: JobSpec, progress: Progress) -> JobOutcome:
     """Both revisions over the same seeds; the metric summaries side by side."""
     if spec.other_document is None:
@@ -159,7 +171,11 @@ def benchmark(spec: JobSpec, progress: Progress) -> JobOutcome:
                 runs[label].append(engine.run().metrics)
                 done += 1
                 progress(done / total, f"{label} seed {seed} done")
-    result = {"seeds": seeds, "runs": runs}
+    result = {
+        "seeds": seeds,
+        "summary": {label: summarize(metrics) for label, metrics in runs.items()},
+        "runs": runs,
+    }
     return JobOutcome(
         result,
         [JobFile("benchmark.json", json.dumps(result, indent=2, default=str).encode(), "application/json")],

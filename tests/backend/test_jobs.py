@@ -222,3 +222,37 @@ def test_stopping_the_server_fails_the_jobs_it_was_running(app, db):
     with db.session() as session:
         row = session.get(Job, job["id"])
         assert row.state == "failed" and row.error == STOPPED
+
+
+def test_build_job_compiles_the_robot_program_and_the_library(server, owner):
+    model = create_model(owner, goalkeeper())
+    job = owner.post(f"/api/models/{model['id']}/jobs", json={"kind": "build"}).json()
+    done = finished(owner, job["id"])
+    assert done["state"] == "succeeded", done
+    assert [a["name"] for a in done["artifacts"]] == ["robot", "libmodel.so"]
+    for artifact in done["artifacts"]:
+        assert owner.get(artifact["url"]).content[:4] == b"\x7fELF"
+
+
+def test_benchmark_job_compares_two_revisions_over_the_same_seeds(server, owner):
+    model = create_model(owner, goalkeeper())
+    slow = goalkeeper()
+    slow["parameters"]["K_U"] = 0.1  # a sluggish keeper
+    saved = owner.post(
+        f"/api/models/{model['id']}/revisions",
+        json={"base": model["head"], "document": slow, "message": "slow"},
+    )
+    assert saved.status_code == 201, saved.text
+    params = {"against": model["head"], "scenario": "penalty", "seconds": 5.0, "seeds": 2}
+    job = owner.post(f"/api/models/{model['id']}/jobs", json={"kind": "benchmark", "params": params}).json()
+    assert job["revision_id"] == saved.json()["id"]
+    done = finished(owner, job["id"])
+    assert done["state"] == "succeeded", done
+    result = done["result"]
+    assert result["seeds"] == [0, 1]
+    for side in ("revision", "against"):
+        assert [m["cycles"] for m in result["runs"][side]] == [250, 250]
+        assert result["summary"][side]["runs"] == 2 and result["summary"][side]["save_rate"] is not None
+    # Seeded runs are deterministic: the slower keeper's save rate differs from the original's.
+    assert result["summary"]["revision"]["save_rate"] != result["summary"]["against"]["save_rate"]
+    assert [a["name"] for a in done["artifacts"]] == ["benchmark.json"]
