@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import logging
+
+from pydantic import ValidationError
 from sqlalchemy.orm import Session
 
 from backend.crud.revisions import review_states
@@ -14,6 +17,8 @@ from backend.schemas import (
     RevisionPublic,
     RevisionSummary,
 )
+
+logger = logging.getLogger(__name__)
 
 
 def _fields(revision: Revision, review_state: str) -> dict:
@@ -34,7 +39,12 @@ def _fields(revision: Revision, review_state: str) -> dict:
 def _check(revision: Revision) -> CheckResult | None:
     if revision.check_result is None:
         return None
-    return CheckResult.model_validate(revision.check_result)
+    try:
+        return CheckResult.model_validate(revision.check_result)
+    except ValidationError:
+        # Stored by a checker whose answer had another shape; `ok` on the revision still tells.
+        logger.warning("revision %s: stored check result does not fit CheckResult", revision.id)
+        return None
 
 
 def revision_summaries(session: Session, revisions: list[Revision]) -> list[RevisionSummary]:

@@ -34,7 +34,10 @@ def has_users(session: Session) -> bool:
 
 
 def authenticate(session: Session, name: str, password: str) -> User | None:
+    """The user if `password` is theirs. Ends the session's transaction before the (deliberately slow)
+    hash check, so that a writer's transaction does not hold SQLite's write lock meanwhile."""
     user = get_by_name(session, name)
+    session.commit()
     if user is None:
         verify_dummy(password)
         return None

@@ -120,3 +120,23 @@ def test_change_password(people, client):
         client.post("/api/auth/login", json={"username": "ada", "password": "a new password"}).status_code
         == 200
     )
+
+
+def test_logout_with_a_stale_cookie_still_clears_it(client):
+    client.cookies.set("dd_session", "not-a-session")
+    response = client.post("/api/auth/logout")
+    assert response.status_code == 200
+    assert 'dd_session=""' in response.headers["set-cookie"] or "Max-Age=0" in response.headers["set-cookie"]
+
+
+def test_expired_sessions_are_refused(client, people, db):
+    from datetime import UTC, datetime, timedelta
+
+    from backend.models import LoginSession
+
+    people.create("ada")
+    client.post("/api/auth/login", json={"username": "ada", "password": PASSWORD})
+    with db.begin() as session:
+        for login in session.query(LoginSession):
+            login.expires_at = datetime.now(UTC) - timedelta(seconds=1)
+    assert client.get("/api/users/me").status_code == 401

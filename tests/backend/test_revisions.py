@@ -123,3 +123,11 @@ def test_every_save_stores_the_check_result(admin, model):
     assert revision["check"]["ok"] is False
     assert any(d["severity"] == "error" for d in revision["check"]["diagnostics"])
     assert admin.get(f"/api/models/{model['id']}").json()["check"] == revision["check"]
+
+
+def test_a_stored_check_result_of_another_shape_does_not_break_reading(admin, model, db):
+    with db.begin() as session:
+        revision = session.get(Revision, model["head"])
+        revision.check_result = {"ok": True, "diagnostics": [{"severity": "hint"}], "schedule": []}
+    answer = admin.get(f"/api/models/{model['id']}/revisions/{model['head']}")
+    assert answer.status_code == 200 and answer.json()["check"] is None

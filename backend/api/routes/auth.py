@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from fastapi import APIRouter, HTTPException, Request, Response, status
 
-from backend.api.deps import OptionalUser, SessionDep, SettingsDep
+from backend.api.deps import SessionDep, SettingsDep
 from backend.crud import users
 from backend.schemas import LoginRequest, Message, UserPublic
 
@@ -36,9 +36,7 @@ def login(body: LoginRequest, response: Response, session: SessionDep, settings:
 
 
 @router.post("/logout", summary="Sign out", response_model=Message)
-def logout(
-    request: Request, response: Response, session: SessionDep, settings: SettingsDep, _user: OptionalUser
-) -> Message:
+def logout(request: Request, response: Response, session: SessionDep, settings: SettingsDep) -> Message:
     """End the session of the cookie (if any) and clear the cookie."""
     token = request.cookies.get(settings.session_cookie)
     if token:
