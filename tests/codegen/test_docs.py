@@ -446,3 +446,16 @@ def test_any_valid_model_gets_balanced_html_and_well_formed_mathml_and_svg(doc):
     svg_of(html)
     for p in result.program.processors:
         assert f'id="p-{p.name}"' in html and f". {p.name}\n" in md
+
+
+def test_a_partial_layout_places_the_rest_below_and_ignores_unknown_names():
+    program = program_of(goalkeeper_doc())
+    partial = {"goal_line": [0, 0], "goalie": [300, 0], "no_such_processor": [5000, 5000]}
+    pos = boxes(svg_of(render(program, layout=partial)[0].content))
+    assert pos["goalie"][0] - pos["goal_line"][0] == 300 and pos["goalie"][1] == pos["goal_line"][1]
+    placed_bottom = pos["goal_line"][1] + diagram.BOX_H
+    for name, (_, y) in pos.items():
+        if name not in partial and name != "superposition":  # that one goes right of everything
+            assert y > placed_bottom, name
+    assert pos["superposition"][0] > max(x for name, (x, _) in pos.items() if name != "superposition")
+    assert len(set(pos.values())) == len(pos) and "no_such_processor" not in pos
