@@ -158,11 +158,13 @@ class Sensors:
             # No noise on "no echo": it stays exactly the maximum range.
             laser = np.where(laser < p.laser_max, laser + p.laser_noise * noise[:, :beams], laser)
             ir = np.where(ir < p.ir_range[1], ir + p.ir_noise * noise[:, beams : beams + len(ir[0])], ir)
-        # (np.minimum/np.maximum: np.clip's Python wrapper costs more than the arithmetic here)
-        np.minimum(np.maximum(laser, 0.0, out=laser), p.laser_max, out=laser)
-        np.minimum(np.maximum(ir, p.ir_range[0], out=ir), p.ir_range[1], out=ir)
-        laser[~w.active] = p.laser_max
-        ir[~w.active] = p.ir_range[1]
+            # (np.minimum/np.maximum: np.clip's Python wrapper costs more than the arithmetic here)
+            np.minimum(np.maximum(laser, 0.0, out=laser), p.laser_max, out=laser)
+            np.minimum(ir, p.ir_range[1], out=ir)
+        np.maximum(ir, p.ir_range[0], out=ir)  # exact ranges are within [0, max] already
+        if not w.active.all():
+            laser[~w.active] = p.laser_max
+            ir[~w.active] = p.ir_range[1]
         return laser, ir
 
     def _vision(self, out: dict, noise: np.ndarray | None) -> None:
@@ -174,8 +176,10 @@ class Sensors:
         dx = x[None, :] - x[:, None]
         dy = y[None, :] - y[:, None]
         dist = np.hypot(dx, dy)
-        bearing = wrap(np.arctan2(dy, dx) - phi[:, None])
-        visible = (w.active[None, :] & w.active[:, None]) & self._not_self & (np.abs(bearing) <= v.fov)
+        visible = (w.active[None, :] & w.active[:, None]) & self._not_self
+        all_round = v.fov >= np.pi  # an omnidirectional camera: no bearing test
+        if not all_round:
+            visible &= np.abs(wrap(np.arctan2(dy, dx) - phi[:, None])) <= v.fov
         nearest = np.argmin(np.where(visible, dist, np.inf), axis=1)
         # Targets in the order of VISION_TARGETS: ball, opponent goal, own goal, nearest robot.
         tx, ty = self._targets[0].copy(), self._targets[1].copy()  # goals filled in once
@@ -185,8 +189,10 @@ class Sensors:
         ty -= y[:, None]
         d = np.hypot(tx, ty)
         a = wrap(np.arctan2(ty, tx) - phi[:, None])
-        seen = (np.abs(a) <= v.fov) & (d <= v.max_dist) & w.active[:, None]
-        seen[:, 0] &= ~self._ball_hidden()
+        seen = (d <= v.max_dist) & w.active[:, None]
+        if not all_round:
+            seen &= np.abs(a) <= v.fov
+        seen[:, 0] &= ~self._ball_hidden(dx, dy, tx[:, 0], ty[:, 0])
         seen[:, 3] &= visible[rows, nearest]
         if noise is not None:
             a = wrap(a + v.angle_noise * noise[:, :4])
@@ -199,15 +205,13 @@ class Sensors:
             out[f"{name}_angle"] = a[:, k]
             out[f"{name}_dist"] = d[:, k]
 
-    def _ball_hidden(self) -> np.ndarray:
-        """Robots whose line of sight to the ball passes through another robot's body."""
+    def _ball_hidden(self, dx, dy, ex, ey) -> np.ndarray:
+        """Robots whose line of sight (ex, ey) to the ball passes through another robot's body;
+        (dx, dy)[i, j] is robot j seen from robot i."""
         w = self.world
-        p = w.pose[:, :2]
-        e = w.ball[:2] - p  # (N, 2) sight lines
-        length2 = np.maximum((e * e).sum(axis=1), 1e-12)
-        rel = p[None, :, :] - p[:, None, :]  # other robot j seen from i
-        s = np.clip((rel * e[:, None, :]).sum(axis=2) / length2[:, None], 0.0, 1.0)
-        gap = np.hypot(rel[..., 0] - s * e[:, None, 0], rel[..., 1] - s * e[:, None, 1])
+        length2 = np.maximum(ex * ex + ey * ey, 1e-12)
+        s = np.minimum(np.maximum((dx * ex[:, None] + dy * ey[:, None]) / length2[:, None], 0.0), 1.0)
+        gap = np.hypot(dx - s * ex[:, None], dy - s * ey[:, None])
         blocks = (gap < w.radius) & w.active[None, :] & self._not_self
         return blocks.any(axis=1)
 
