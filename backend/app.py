@@ -20,7 +20,18 @@ from backend.core.config import Settings
 from backend.core.db import Database
 
 # Modules of backend.api.routes whose `router` is mounted under /api, in the order /docs lists them.
-ROUTERS = ["auth", "users", "models", "revisions", "review", "platforms", "validate", "jobs", "runs"]
+ROUTERS = [
+    "auth",
+    "users",
+    "models",
+    "members",
+    "revisions",
+    "review",
+    "platforms",
+    "validate",
+    "jobs",
+    "runs",
+]
 
 DESCRIPTION = """
 The DD-Designer service: stored Dual Dynamics behavior models with immutable revisions,

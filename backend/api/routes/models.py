@@ -1,4 +1,4 @@
-"""Behavior models: list, create, import, get, rename, export, members."""
+"""Behavior models: list, create, import, get, rename or change visibility, export."""
 
 from __future__ import annotations
 
@@ -15,13 +15,10 @@ from backend.api.permissions import authorize
 from backend.api.wire import model_detail
 from backend.checking import check_or_none
 from backend.crud import models as crud
-from backend.crud import users
 from backend.crud.revisions import get_revision, head_of
 from backend.documents import DocumentError, check_shape, enforce_limits, from_yaml_value
-from backend.models import Membership, Model, User
+from backend.models import User
 from backend.schemas import (
-    MemberPublic,
-    MemberSet,
     Message,
     ModelCreate,
     ModelDetail,
@@ -196,70 +193,3 @@ def export_model(
         media_type=media_type,
         headers={"Content-Disposition": f'attachment; filename="{filename}"', "X-Revision": str(rev.id)},
     )
-
-
-@router.get(
-    "/{model_id}/members",
-    summary="List a model's members",
-    response_model=list[MemberPublic],
-    responses=NOT_FOUND,
-)
-def list_members(
-    model_id: int, user: Reader, session: SessionDep, settings: SettingsDep
-) -> list[MemberPublic]:
-    authorize(session, user, model_id, "read", anonymous_read=settings.allow_anonymous_read)
-    return [MemberPublic(user=m.user.name, role=m.role) for m in crud.members(session, model_id)]
-
-
-def _guard_last_owner(session, model: Model, member: Membership | None, new_role: str | None) -> None:
-    demoted = member is not None and member.role == "owner" and new_role != "owner"
-    if demoted and len(crud.owners(session, model.id)) == 1:
-        raise HTTPException(status.HTTP_409_CONFLICT, "a model keeps at least one owner")
-
-
-@router.put(
-    "/{model_id}/members/{username}",
-    summary="Give a user a role on a model",
-    response_model=MemberPublic,
-    responses={**NOT_FOUND, 403: {"model": Message}, 409: {"model": Message}},
-)
-def set_member(
-    model_id: int,
-    username: str,
-    body: MemberSet,
-    user: CurrentUser,
-    session: SessionDep,
-    settings: SettingsDep,
-) -> MemberPublic:
-    model, _role = authorize(session, user, model_id, "manage", anonymous_read=settings.allow_anonymous_read)
-    target = users.get_by_name(session, username)
-    if target is None:
-        raise HTTPException(status.HTTP_404_NOT_FOUND, f"no user {username!r}")
-    member = session.get(Membership, (model.id, target.id))
-    _guard_last_owner(session, model, member, body.role)
-    if member is None:
-        session.add(Membership(model_id=model.id, user_id=target.id, role=body.role))
-    else:
-        member.role = body.role
-    session.commit()
-    return MemberPublic(user=target.name, role=body.role)
-
-
-@router.delete(
-    "/{model_id}/members/{username}",
-    summary="Remove a user's role on a model",
-    response_model=Message,
-    responses={**NOT_FOUND, 403: {"model": Message}, 409: {"model": Message}},
-)
-def remove_member(
-    model_id: int, username: str, user: CurrentUser, session: SessionDep, settings: SettingsDep
-) -> Message:
-    model, _role = authorize(session, user, model_id, "manage", anonymous_read=settings.allow_anonymous_read)
-    target = users.get_by_name(session, username)
-    member = session.get(Membership, (model.id, target.id)) if target else None
-    if member is None:
-        raise HTTPException(status.HTTP_404_NOT_FOUND, f"{username!r} is not a member")
-    _guard_last_owner(session, model, member, None)
-    session.delete(member)
-    session.commit()
-    return Message(detail="removed")
