@@ -408,3 +408,13 @@ def test_cpp_codec_gives_the_vector_bytes(generated: Path):
     expected = 5 if any(f["type"] == "bool" for f in vectors["fields"]) else 4
     assert len(rejects) == expected and all(line.endswith(" ok") for line in rejects), rejects
     assert rest[-1] == "good 1"
+
+
+def test_the_version_is_computed_as_docs_generated_files_says():
+    import hashlib
+
+    program = program_of(yaml.safe_load(MIXED))
+    text = "dd-team-protocol/1\n" + "".join(f"{s.name}:{s.type.base}\n" for s in program.public)
+    expected = int.from_bytes(hashlib.sha256(text.encode("utf-8")).digest()[:4], "little")
+    assert layout(program).version == expected
+    assert "dd-team-protocol/1" in (REPO / "docs" / "generated-files.md").read_text()
