@@ -189,8 +189,20 @@ def test_encode_rejects_values_that_do_not_fit():
         codec.encode(-1, 2, ok)
     with pytest.raises(codec.ProtocolError, match="cycle must be an integer"):
         codec.encode(1, 2**32, ok)
-    # An integral float is a fine int; numpy-like numbers are numbers.Real.
+    with pytest.raises(codec.ProtocolError, match="'seen' has type bool, got '1'"):
+        codec.encode(1, 2, {**ok, "seen": "1"})
+    # An integral float is a fine int; numpy numbers (as the simulator may hold them) are fine.
     assert codec.decode(codec.encode(1, 2, {**ok, "hits": 7.0}))[2]["hits"] == 7
+    import numpy as np
+
+    numpy_values = {
+        "seen": np.bool_(True),
+        "hits": np.int32(-4),
+        "dist": np.float64(0.5),
+        "cycle": 1,
+        "new": 0,
+    }
+    assert codec.decode(codec.encode(1, 2, numpy_values))[2] == {**numpy_values, "seen": True}
 
 
 _codecs: dict[str, object] = {}
