@@ -81,6 +81,8 @@ def _authenticate(
     if value:
         login = session.scalar(select(LoginSession).where(LoginSession.token_hash == token_hash(value)))
         if login is None or login.expires_at <= datetime.now(UTC):
+            if settings.allow_anonymous_read:
+                return None  # a stale cookie must not lock a browser out of what anyone may read
             raise _unauthorized("session expired, sign in again")
         return login.user
     return None

@@ -5,8 +5,10 @@ from __future__ import annotations
 import argparse
 from dataclasses import replace
 
+from sqlalchemy.engine import make_url
+
 from backend.core.config import Settings
-from backend.core.db import Database, upgrade
+from backend.core.db import Database, normalize_url, upgrade
 from backend.crud.users import has_users
 from backend.seed import seed
 
@@ -55,7 +57,7 @@ def run(args: argparse.Namespace) -> int:
     db, has_users = prepare(settings)
     if not has_users:
         print(FIRST_USER_HINT.format(host=args.host, port=args.port))
-    print(f"database: {settings.url}")
+    print(f"database: {make_url(normalize_url(settings.url)).render_as_string(hide_password=True)}")
     uvicorn.run(create_app(settings, database=db), host=args.host, port=args.port)
     db.dispose()
     return 0

@@ -140,3 +140,10 @@ def test_expired_sessions_are_refused(client, people, db):
         for login in session.query(LoginSession):
             login.expires_at = datetime.now(UTC) - timedelta(seconds=1)
     assert client.get("/api/users/me").status_code == 401
+
+
+def test_a_stale_cookie_reads_as_anonymous_where_anonymous_reading_is_allowed(people, model):
+    anonymous = people.anonymous(allow_anonymous_read=True)
+    anonymous.cookies.set("dd_session", "stale")
+    assert anonymous.get(f"/api/models/{model['id']}").status_code == 200
+    assert anonymous.get("/api/users/me").status_code == 401
