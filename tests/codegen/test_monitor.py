@@ -108,6 +108,19 @@ def test_header_names_model_revision_cycle_and_format():
     assert {p["name"]: p["value"] for p in monitor["parameters"]}["GAMMA"] == 0.1
 
 
+def test_the_layout_hash_changes_with_the_trace_layout_only():
+    doc = yaml.safe_load((REPO / "examples" / "goalkeeper.yaml").read_text())
+    base = monitor_of(program_of(doc))["layout_hash"]
+    assert len(base) == 16
+    doc["parameters"]["GAMMA"] = 0.3
+    doc["states"][0]["doc"] = "changed"
+    assert monitor_of(program_of(doc))["layout_hash"] == base
+    doc["states"].append({"name": "extra", "class": "sensor_var"})
+    doc["processors"][0]["writes"].append("extra")
+    doc["processors"][0]["code"] += "extra = 1.0;\n"
+    assert monitor_of(program_of(doc))["layout_hash"] != base
+
+
 def test_arrays_statics_and_infinities():
     program = program_of(yaml.safe_load(ARRAYS))
     text = render(program)[0].content

@@ -7,6 +7,7 @@ class, type, unit, range, owning processor and its offset and size in the vector
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 
@@ -15,7 +16,7 @@ from jinja2 import Environment, PackageLoader, StrictUndefined
 from codegen.ir import Program
 from codegen.targets import GeneratedFile
 
-__all__ = ["FORMAT", "FORMAT_VERSION", "describe", "render"]
+__all__ = ["FORMAT", "FORMAT_VERSION", "describe", "layout_hash", "render"]
 
 FORMAT = "dd-designer.monitor"
 FORMAT_VERSION = 1
@@ -68,6 +69,12 @@ def describe(program: Program) -> list[dict]:
     return entries
 
 
+def layout_hash(slots: list[dict]) -> str:
+    """16 hex digits of the sha256 of the slots' "name:type:offset" lines: equal hashes, equal traces."""
+    text = "".join(f"{e['name']}:{e['type']}:{e['offset']}\n" for e in slots)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
 def render(program: Program) -> list[GeneratedFile]:
     slots = describe(program)
     context = {
@@ -78,6 +85,7 @@ def render(program: Program) -> list[GeneratedFile]:
         "cycle": program.cycle,
         "team_size": program.team_size,
         "length": sum(e["size"] for e in slots),
+        "layout_hash": layout_hash(slots),
         "states": slots,
         "parameters": [
             {"name": p.name, "type": str(p.type), "value": _number(p.value)} for p in program.parameters
