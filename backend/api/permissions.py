@@ -43,9 +43,8 @@ def can(
         return True
     if capability != "read":
         return False
-    if user is None:
-        return anonymous_read
-    return model.visibility == "users"
+    # Where anyone may read, a signed-in user may too (never less than a visitor).
+    return anonymous_read or (user is not None and model.visibility == "users")
 
 
 def authorize(

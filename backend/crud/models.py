@@ -47,10 +47,9 @@ def visible_models(
     query = select(Model, Branch.head_revision_id).outerjoin(
         Branch, (Branch.model_id == Model.id) & (Branch.name == Model.default_branch)
     )
-    if user is None:
-        if not anonymous_read:
-            return []
-    elif not user.is_admin:
+    if user is None and not anonymous_read:
+        return []
+    if user is not None and not user.is_admin and not anonymous_read:
         member = select(Membership.model_id).where(Membership.user_id == user.id)
         query = query.where(or_(Model.visibility == "users", Model.id.in_(member)))
     return [(model, head) for model, head in session.execute(query.order_by(Model.id))]

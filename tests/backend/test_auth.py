@@ -147,3 +147,19 @@ def test_a_stale_cookie_reads_as_anonymous_where_anonymous_reading_is_allowed(pe
     anonymous.cookies.set("dd_session", "stale")
     assert anonymous.get(f"/api/models/{model['id']}").status_code == 200
     assert anonymous.get("/api/users/me").status_code == 401
+
+
+def test_with_anonymous_reading_a_signed_in_user_reads_as_much_as_a_visitor(people, model, app, db):
+    from dataclasses import replace as replace_settings
+
+    from backend.app import create_app
+    from tests.backend.conftest import TestClient
+
+    ada = people.client("ada")
+    assert ada.get(f"/api/models/{model['id']}").status_code == 404
+    open_app = create_app(replace_settings(app.state.settings, allow_anonymous_read=True), database=db)
+    with TestClient(open_app, headers=dict(ada.headers)) as ada_open:
+        assert [m["id"] for m in ada_open.get("/api/models").json()] == [model["id"]]
+        assert ada_open.get(f"/api/models/{model['id']}").status_code == 200
+        save = {"base": model["head"], "document": model["document"]}
+        assert ada_open.post(f"/api/models/{model['id']}/revisions", json=save).status_code == 403
