@@ -70,22 +70,33 @@ class StaticCapsules:
         return (1 if settled else 2), touching
 
 
-def separate_pairs(p: np.ndarray, radius: float, touch: float = 0.0):
-    """Push circles of equal `radius` at p (N, 2) apart, half each, in place: (moved, touching)."""
+def separate_pairs(p: np.ndarray, radius: float, touch: float = 0.0, pinned: np.ndarray | None = None):
+    """Push circles of equal `radius` at p (N, 2) apart, in place.
+
+    A pinned circle (one held by a wall) does not give way to an unpinned one, which then moves
+    the whole way; otherwise both move half. Without this, a robot pushed against a wall by
+    another would bounce between wall and robot, closing the gap by half per pass only.
+    Returns (moved, touching per circle, pinned: also those touching a pinned one).
+    """
     dx = p[:, None, 0] - p[None, :, 0]
     dy = p[:, None, 1] - p[None, :, 1]
     d = np.hypot(dx, dy)
     np.fill_diagonal(d, np.inf)
-    touching = (d < 2 * radius + touch).any(axis=1)
+    contact = d < 2 * radius + touch
+    touching = contact.any(axis=1)
+    if pinned is None:
+        pinned = np.zeros(len(p), dtype=bool)
+    held = pinned | (contact & pinned[None, :]).any(axis=1)
     pen = 2 * radius - d
     if not (pen > 1e-12).any():
-        return False, touching
-    k = 0.5 * np.where(pen > 0.0, pen + SLOP, 0.0) / np.maximum(d, 1e-12)
+        return False, touching, held
+    share = np.where(pinned[:, None] == pinned[None, :], 0.5, np.where(pinned[:, None], 0.0, 1.0))
+    k = share * np.where(pen > 0.0, pen + SLOP, 0.0) / np.maximum(d, 1e-12)
     together = d < 1e-12
     if together.any():  # two at the same place: apart along x, the higher index to +x
         order = np.sign(np.arange(len(p))[:, None] - np.arange(len(p))[None, :])
-        k = np.where(together, 0.5 * (pen + SLOP), k)
+        k = np.where(together, share * (pen + SLOP), k)
         dx = np.where(together, order, dx)
     p[:, 0] += (k * dx).sum(axis=1)
     p[:, 1] += (k * dy).sum(axis=1)
-    return True, touching
+    return True, touching, held

@@ -48,6 +48,10 @@ class Controller(Protocol):
 ControllerFactory = Callable[[TeamEntry, int], Controller]
 
 
+class MissingActuator(Exception):
+    """A controller's outputs lack an actuator (turned into a ControllerFault)."""
+
+
 class ControllerFault(Exception):
     """A controller raised or produced a value that is not a finite number; the run stopped."""
 
@@ -114,6 +118,7 @@ class Engine:
         )
         self.world.place_ball(scenario.ball.pos, scenario.ball.vel)
         self.world.active[:] = [r.join <= 0.0 for _, _, r in self.robots]
+        self._next_change = 0.0  # time of the next join or leave
         self.sensors = Sensors(
             self.world, streams["sensors"] if scenario.noise else None, self.platform.vision
         )
@@ -196,21 +201,30 @@ class Engine:
         return True
 
     def _run_controller(self, j: int, t: int, i: int, reading: dict, k: int):
-        team = self.scenario.teams[t].name
         ctrl = self.controllers[j]
         board = self.blackboards[t]
-        time = k * self.dt
         try:
             out = ctrl.step(reading, board.mates(i, k))
-            row = [float(out[name]) if name in out else math.nan for name in ACTUATORS]
+            try:
+                row = (float(out["u"]), float(out["w"]), float(out["kick"]))
+            except KeyError as missing:
+                if missing.args and missing.args[0] in ACTUATORS and missing.args[0] not in out:
+                    raise MissingActuator(missing.args[0]) from None
+                raise
             board.publish(k, i, ctrl.public())
             values = ctrl.trace()
+        except MissingActuator as missing:
+            team = self.scenario.teams[t].name
+            raise ControllerFault(team, i, k, k * self.dt, f"actuator {missing.args[0]} missing") from None
         except Exception as error:
-            raise ControllerFault(team, i, k, time, f"raised {type(error).__name__}: {error}") from error
-        for name, value in zip(ACTUATORS, row, strict=True):
-            if not math.isfinite(value):
-                what = f"actuator {name} missing" if name not in out else f"actuator {name}"
-                raise ControllerFault(team, i, k, time, what, None if name not in out else value)
+            team = self.scenario.teams[t].name
+            raise ControllerFault(
+                team, i, k, k * self.dt, f"raised {type(error).__name__}: {error}"
+            ) from error
+        if not (math.isfinite(row[0]) and math.isfinite(row[1]) and math.isfinite(row[2])):
+            name = next(n for n, v in zip(ACTUATORS, row, strict=True) if not math.isfinite(v))
+            value = row[ACTUATORS.index(name)]
+            raise ControllerFault(self.scenario.teams[t].name, i, k, k * self.dt, f"actuator {name}", value)
         return row, values
 
     def _state_fault(self, bad: np.ndarray, k: int) -> ControllerFault:
@@ -221,6 +235,8 @@ class Engine:
         return ControllerFault(self.scenario.teams[t].name, i, k, k * self.dt, f"state {name}", value)
 
     def _join_and_leave(self, now: float) -> None:
+        if now < self._next_change - 1e-9:
+            return
         w = self.world
         for j, (t, i, r) in enumerate(self.robots):
             present = r.join <= now + 1e-9 and (r.leave is None or now < r.leave - 1e-9)
@@ -234,6 +250,8 @@ class Engine:
                 self.blackboards[t].join(i)
             else:
                 self.blackboards[t].leave(i)
+        later = [x for _, _, r in self.robots for x in (r.join, r.leave) if x is not None and x > now + 1e-9]
+        self._next_change = min(later, default=math.inf)
 
     def _restart_robots(self) -> None:
         for ctrl, active in zip(self.controllers, self.world.active, strict=True):

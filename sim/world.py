@@ -132,6 +132,7 @@ class World:
         r, touch = self.radius, BUMPER_RANGE
         p = self.pose[idx, :2]
         touching = np.zeros(len(idx), dtype=bool)
+        pinned = np.zeros(len(idx), dtype=bool)  # held by a wall, directly or through robots
         rows = np.flatnonzero(self._robot_capsules.near(p))
         for _ in range(iterations):
             how = 0
@@ -140,7 +141,8 @@ class World:
                 how, near_static = self._robot_capsules.push_out(q, r, touch)
                 p[rows] = q
                 touching[rows] |= near_static
-            pushed, near_robot = separate_pairs(p, r, touch)
+                pinned[rows] |= near_static
+            pushed, near_robot, pinned = separate_pairs(p, r, touch, pinned)
             touching |= near_robot
             if not pushed and how < 2:
                 break  # nothing moved, or one wall each and no robot: no overlap is left

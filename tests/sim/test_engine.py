@@ -132,3 +132,13 @@ def test_the_2020_field_plays_too():
     assert field.name == "msl-2020" and field.goal_of("yellow").line_x == 9.0
     result = Engine(scenario, field, lambda t, i: Constant()).run()
     assert result.metrics["score"] == {"blue": 1, "yellow": 0}
+
+
+def test_a_missing_actuator_is_a_fault():
+    class NoKick(Constant):
+        def step(self, sensors, mates):
+            return {"u": 0.0, "w": 0.0}
+
+    scenario, field = two_teams()
+    fault = Engine(scenario, field, lambda t, i: NoKick()).run().fault
+    assert fault is not None and fault.what == "actuator kick missing" and fault.cycle == 0
