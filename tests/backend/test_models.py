@@ -169,3 +169,14 @@ def test_export_then_import_round_trips(admin, model):
 def test_root_redirects_to_docs(client):
     response = client.get("/", follow_redirects=False)
     assert response.status_code in (302, 307) and response.headers["location"] == "/docs"
+
+
+def test_import_of_a_deeply_nested_file_is_a_4xx(admin):
+    for filename, content in (
+        ("deep.yaml", b"[" * 50_000 + b"]" * 50_000),
+        ("deep.json", b"[" * 50_000 + b"]" * 50_000),
+    ):
+        response = admin.post(
+            "/api/models/import", files={"file": (filename, content, "application/octet-stream")}
+        )
+        assert response.status_code == 422, (filename, response.text[:200])
