@@ -1,0 +1,1 @@
+"""Committed outputs of the code generators for the examples (see regen.py)."""
