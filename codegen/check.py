@@ -225,7 +225,11 @@ class _Run:
             )
         self.diagnostics += self.wiring.diagnostics(self.doc)
         self.schedule, problems = self.checker.schedule(self._graph())
-        self.diagnostics += problems
+        # A read the architecture table already flags (W044) need not be flagged again as late.
+        flagged = {(d.processor, d.state) for d in self.diagnostics if d.code == "W044"}
+        self.diagnostics += [
+            d for d in problems if not (d.code == "W070" and (d.processor, d.state) in flagged)
+        ]
         self.diagnostics.sort(key=_order)
 
     def _unique_processors(self) -> list[ProcessorDecl]:

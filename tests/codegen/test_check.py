@@ -337,6 +337,13 @@ def test_valid_variant_passes(case):
     assert problems(doc) == set(), case
 
 
+def test_a_late_read_flagged_by_the_table_is_not_flagged_twice():
+    doc = base()
+    with_code("filt", "s = ball_dist * f;", reads=["ball_dist", "f"])(doc)  # f: not integrated, written later
+    found = [d.code for d in check_document(doc).diagnostics if d.state == "f"]
+    assert found == ["W044"]
+
+
 def test_diagnostics_name_the_place():
     doc = base()
     with_code("filt", "s = ball_dist;\nfloat k = bal_dist;")(doc)
