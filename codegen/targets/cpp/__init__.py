@@ -143,7 +143,7 @@ def model_files(program: ir.Program) -> list[GeneratedFile]:
         printer.locals = {}
         body.append("")
         body.append(f"    // --- {p.name} ({p.kind}{f', level {p.level}' if p.level else ''})")
-        body += [f"    // {line}" for line in comment_lines(p.doc)]
+        body += [f"    // {line}".rstrip() for line in comment_lines(p.doc)]
         body.append("    {")
         for s in p.body:
             body.append(f"        // line {s.line}")

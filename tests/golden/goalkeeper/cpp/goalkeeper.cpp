@@ -135,7 +135,7 @@ void dd_step(State* _st) {
 
     // --- goalie (higher_activation, level 1)
     // The finite state machine of the paper: keep goal (0), avoid obstacle (1) at a corner, home (2) when knocked out of position. Exactly one f_i is 1.
-    // 
+    //
     {
         // line 2
         [[maybe_unused]] bool blocked = ((_st->corner_ahead && (_st->theta > 0.0)) || (_st->corner_behind && (_st->theta < 0.0)));

@@ -547,7 +547,7 @@ class Controller:
 
         # --- goalie (higher_activation, level 1)
         # The finite state machine of the paper: keep goal (0), avoid obstacle (1) at a corner, home (2) when knocked out of position. Exactly one f_i is 1.
-        # 
+        #
         # line 2
         blocked = ((corner_ahead and (theta > 0.0)) or (corner_behind and (theta < 0.0)))
         # line 3
