@@ -73,7 +73,9 @@ def header_lines(program: Program) -> list[str]:
 
 
 def with_header(program: Program, file: GeneratedFile) -> str:
-    """The file's text with the generated-file header in its comment syntax (unchanged if it has one)."""
+    """The file's text with the generated-file header in its comment syntax (unchanged if it has one).
+
+    Targets call it from their `render`, so that a rendered file is the file written."""
     text = file.content
     if MARK in "\n".join(text.splitlines()[:8]):
         return text
@@ -82,7 +84,7 @@ def with_header(program: Program, file: GeneratedFile) -> str:
     lines = header_lines(program)
     if suffix == ".json":
         data = json.loads(text)
-        if not isinstance(data, dict):
+        if not isinstance(data, dict) or "generated" in data:
             return text
         generated = {"by": f"dd-designer {__version__}", "model": program.name, "revision": program.revision}
         # Inserted as text, so that the target's own layout of the rest stays as it is.

@@ -15,6 +15,7 @@ from markupsafe import Markup
 from codegen import __version__, ir
 from codegen.document import ProcessorKind, StateClass
 from codegen.ir import Program
+from codegen.project import with_header
 from codegen.targets import GeneratedFile
 from codegen.targets.docs import diagram, latex, mathml
 from codegen.targets.protocol.layout import HEADER_SIZE
@@ -161,7 +162,8 @@ _markdown = _environment(autoescape=False)
 def render(program: Program, layout: dict | None = None) -> list[GeneratedFile]:
     """`index.html` and `model.md`; `layout` is the model's editor positions (processor -> [x, y])."""
     context = _context(program, layout)
-    return [
+    files = [
         GeneratedFile("index.html", _html.get_template("index.html.j2").render(context)),
         GeneratedFile("model.md", _markdown.get_template("model.md.j2").render(context)),
     ]
+    return [GeneratedFile(f.path, with_header(program, f)) for f in files]

@@ -14,6 +14,7 @@ import math
 from jinja2 import Environment, PackageLoader, StrictUndefined
 
 from codegen.ir import Program
+from codegen.project import with_header
 from codegen.targets import GeneratedFile
 
 __all__ = ["FORMAT", "FORMAT_VERSION", "describe", "layout_hash", "render"]
@@ -91,4 +92,5 @@ def render(program: Program) -> list[GeneratedFile]:
             {"name": p.name, "type": str(p.type), "value": _number(p.value)} for p in program.parameters
         ],
     }
-    return [GeneratedFile("monitor.json", _env.get_template("monitor.json.j2").render(context))]
+    file = GeneratedFile("monitor.json", _env.get_template("monitor.json.j2").render(context))
+    return [GeneratedFile(file.path, with_header(program, file))]

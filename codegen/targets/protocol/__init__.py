@@ -11,6 +11,7 @@ import json
 from jinja2 import Environment, PackageLoader, StrictUndefined
 
 from codegen.ir import Program
+from codegen.project import with_header
 from codegen.targets import GeneratedFile
 from codegen.targets.protocol.layout import ProtocolLayout, layout, vectors
 
@@ -49,7 +50,8 @@ def render(program: Program) -> list[GeneratedFile]:
         ],
         "messages": vectors(lay),
     }
-    return [
+    files = [
         GeneratedFile(name, _env.get_template(f"{name}.j2").render(context))
         for name in ("protocol.py", "protocol.hpp", "protocol_vectors.json")
     ]
+    return [GeneratedFile(f.path, with_header(program, f)) for f in files]
