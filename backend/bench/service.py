@@ -21,6 +21,7 @@ import json
 import math
 import multiprocessing
 import os
+import re
 import socket
 import statistics
 import subprocess
@@ -269,20 +270,30 @@ def _source(url: str, token: str, seconds: float, hz: float, ready, go, report) 
     )
 
 
+# A client here only timestamps what arrives: the numbers of each frame are not parsed, because
+# ten clients decoding 35 KB of JSON 50 times a second in one Python process would measure this
+# process, not the service (a browser tab decodes in its own process). Frames carry one `seq` and
+# one `sent` each; the states hold numbers only, so these patterns find exactly those.
+_SEQ = re.compile(rb'"seq":\s*(\d+)')
+_SENT = re.compile(rb'"sent":\s*(-?[0-9][0-9.eE+-]*)')
+_DROPPED_TOTAL = re.compile(rb'"dropped_total":\s*(\d+)')
+
+
 async def _watch(url: str, headers: dict) -> dict:
     from websockets.asyncio.client import connect
 
-    latencies, seqs, dropped = [], [], 0
+    latencies, seqs, dropped, total = [], [], 0, 0
     async with connect(url, additional_headers=headers, max_size=None) as ws:
-        async for raw in ws:
+        while True:
+            raw = await ws.recv(decode=False)
             now = time.time()
+            if raw.startswith(b'{"type":"frames"'):
+                latencies += [now - float(sent) for sent in _SENT.findall(raw)]
+                seqs += [int(seq) for seq in _SEQ.findall(raw)]
+                dropped = int(_DROPPED_TOTAL.search(raw).group(1))
+                continue
             message = json.loads(raw)
-            if message["type"] == "frames":
-                for frame in message["frames"]:
-                    latencies.append(now - frame["sent"])
-                    seqs.append(frame["seq"])
-                dropped = message["dropped_total"]
-            elif message["type"] == "end":
+            if message["type"] == "end":
                 total = message["frames"]
                 break
     gaps = total - len(seqs) - dropped  # frames neither received nor reported dropped: none expected
@@ -291,7 +302,7 @@ async def _watch(url: str, headers: dict) -> dict:
         "received": len(seqs),
         "dropped": dropped,
         "unaccounted": gaps,
-        "in_order": seqs == sorted(seqs),
+        "in_order": seqs == sorted(seqs) and len(latencies) == len(seqs),
     }
 
 
@@ -404,7 +415,8 @@ def run(args) -> int:
         f" dropped {sum(f['dropped_per_client'])} in all; unaccounted {f['unaccounted_frames']}; in order: {f['in_order']}"
     )
     print(
-        f"  source: {f['step_ms_median']:.1f} ms per simulation step (median), {f['late_cycles']} cycles late"
+        f"  source: {f['step_ms_median']:.1f} ms per simulation step, {f['send_ms_median']:.1f} ms per send"
+        f" (medians); {f['late_cycles']} of {f['frames']} cycles later than their {f['hz']:g} Hz slot"
     )
     print("targets: live validation round trip < 50 ms for the examples; fan-out p99 < 50 ms")
     return 0

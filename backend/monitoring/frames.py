@@ -71,19 +71,31 @@ def _number(value: Any) -> bool:
     return isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value)
 
 
-def parse_frames(message: Any, widths: list[int]) -> list[dict[str, Any]]:
-    """The frames of one ingest message, checked against the description's widths."""
+FRAME_MEMBERS = frozenset({"cycle", "time", "states", "sent"})
+
+
+def parse_frames(message: Any, widths: list[int], text: str | None = None) -> list[dict[str, Any]]:
+    """The frames of one ingest message, checked against the description's widths.
+
+    `text`, the message as received, lets a single frame with all four members be forwarded
+    as the source wrote it (encode_frame), instead of encoding its states again."""
     if isinstance(message, dict) and "frames" in message:
         frames = message["frames"]
         if not isinstance(frames, list) or len(frames) > MAX_FRAMES_PER_MESSAGE:
             raise FrameError(f"frames must be a list of at most {MAX_FRAMES_PER_MESSAGE} frames")
         return [_frame(f, widths, f"frames[{i}]") for i, f in enumerate(frames)]
-    return [_frame(message, widths, "frame")]
+    frame = _frame(message, widths, "frame")
+    if text is not None and len(message) == len(FRAME_MEMBERS):
+        frame["text"] = text.strip()
+    return [frame]
 
 
 def _frame(frame: Any, widths: list[int], where: str) -> dict[str, Any]:
     if not isinstance(frame, dict):
         raise FrameError(f"{where} must be a JSON object with cycle, time and states")
+    unknown = sorted(set(frame) - FRAME_MEMBERS)
+    if unknown:
+        raise FrameError(f"{where} has unknown members {unknown}; a frame has {sorted(FRAME_MEMBERS)}")
     cycle, time, states = frame.get("cycle"), frame.get("time"), frame.get("states")
     if not isinstance(cycle, int) or isinstance(cycle, bool) or cycle < 0:
         raise FrameError(f"{where}.cycle must be a non-negative integer")
@@ -113,7 +125,15 @@ def _frame(frame: Any, widths: list[int], where: str) -> dict[str, Any]:
 
 
 def encode_frame(seq: int, frame: dict[str, Any], hub_time: float) -> str:
-    """One outgoing FRAME as JSON text, encoded once and shared by every client."""
+    """One outgoing FRAME as JSON text, encoded once and shared by every client.
+
+    A frame that came as its own message is the source's text with `seq` and `hub` put in front:
+    re-encoding 8 x 230 floats was most of the service's work per frame. That text was parsed
+    and checked whole (only the four frame members, finite numbers), so it is valid JSON as is.
+    """
+    text = frame.get("text")
+    if text is not None:
+        return f'{{"seq":{seq},"hub":{hub_time!r},{text[1:]}'
     return json.dumps(
         {
             "seq": seq,

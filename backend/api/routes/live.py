@@ -351,7 +351,7 @@ async def ingest(websocket: WebSocket, name: str) -> None:
                     robot_widths(data)
                     run.describe(data)
                     continue
-                for frame in parse_frames(data, run.widths):
+                for frame in parse_frames(data, run.widths, text):
                     run.publish(frame)
             except FrameError as exc:
                 errors += 1
