@@ -8,9 +8,15 @@ answers with one error diagnostic instead of a 500, so that a save is never lost
 from __future__ import annotations
 
 import logging
+import threading
 from typing import Any
 
 logger = logging.getLogger(__name__)
+
+# codegen's shared checker keeps caches and the last run (for incremental re-checks) in plain
+# attributes; requests run in a thread pool, so one check at a time. Checks are CPU-bound under the
+# GIL anyway: serializing them costs no throughput.
+_checker_lock = threading.Lock()
 
 # Diagnostic code of a checker crash (service-side; the checker's own codes are E*/W*/I* numbers).
 CHECKER_CRASH = "E_CHECKER_CRASH"
@@ -27,7 +33,8 @@ def check(document: dict[str, Any]) -> dict[str, Any]:
     except ImportError as exc:
         raise CheckerUnavailable(f"the checker (codegen.check) is not available: {exc}") from exc
     try:
-        return check_document(document).to_json()
+        with _checker_lock:
+            return check_document(document).to_json()
     except Exception as exc:
         logger.exception("the checker raised on a document")
         return {

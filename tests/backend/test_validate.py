@@ -63,3 +63,18 @@ def test_a_checker_crash_is_a_diagnostic_not_a_500(admin, monkeypatch):
     assert diagnostic["code"] == CHECKER_CRASH and "boom" in diagnostic["message"]
     saved = admin.post("/api/models", json={"document": {"name": "x"}})
     assert saved.status_code == 201 and saved.json()["revision"]["ok"] is False
+
+
+def test_concurrent_checks_answer_as_sequential_ones(admin):
+    from concurrent.futures import ThreadPoolExecutor
+
+    documents = [yaml.safe_load(p.read_text()) for p in EXAMPLES]
+    documents.append({"dd": 1, "name": "broken", "processors": [{"name": "p", "kind": "sensor_filter"}]})
+    expected = [admin.post("/api/validate", json={"document": d}).json() for d in documents]
+    jobs = [i % len(documents) for i in range(48)]
+    with ThreadPoolExecutor(8) as pool:
+        answers = list(
+            pool.map(lambda i: admin.post("/api/validate", json={"document": documents[i]}).json(), jobs)
+        )
+    for i, answer in zip(jobs, answers, strict=True):
+        assert answer == expected[i]
