@@ -19,7 +19,6 @@ from codegen.document import StateClass
 from codegen.mangle import static_names
 from codegen.targets import GeneratedFile
 from codegen.targets.cpp.printer import CppPrinter, cpp_type, float_literal, literal, zero
-from codegen.targets.python import _uses_extensions
 from codegen.targets.python.printer import ident
 
 __all__ = ["FLAGS", "cpp_type", "render"]
@@ -180,7 +179,7 @@ def model_files(program: ir.Program) -> list[GeneratedFile]:
             strict=True,
         )
     ]
-    ext = _uses_extensions(program)
+    ext = bool(printer.extensions)
     context = {
         "header": header,
         "model": _cstr(program.name),

@@ -72,6 +72,7 @@ class CppPrinter:
         self.loop_ranges: dict[str, tuple[int, int]] = {}
         self.locals: dict[str, Type] = {}
         self.temp = 0
+        self.extensions: set[str] = set()  # extension functions printed so far
         self.ext = {f.name: qualified(f.cpp) for f in program.platform.functions}
 
     def _fresh(self, prefix: str = "_i") -> str:
@@ -154,6 +155,7 @@ class CppPrinter:
     def _e_Call(self, e: ir.Call) -> str:
         args = ", ".join(self.expr(a) for a in e.args)
         if e.extension:
+            self.extensions.add(e.func)
             return f"{self.ext[e.func]}({args})"
         f = e.func
         if f == "abs":

@@ -87,21 +87,6 @@ def _extensions(program: ir.Program) -> list[dict]:
     return out
 
 
-def _uses_extensions(program: ir.Program) -> bool:
-    def walk(node) -> bool:
-        if isinstance(node, ir.Call) and node.extension:
-            return True
-        if isinstance(node, tuple | list):
-            return any(walk(n) for n in node)
-        if hasattr(node, "__slots__"):
-            return any(
-                walk(getattr(node, a)) for a in node.__slots__ if not isinstance(getattr(node, a), str)
-            )
-        return False
-
-    return any(walk(p.body) for p in program.processors)
-
-
 def monitor_table(program: ir.Program) -> list[dict]:
     """Every trace slot: name, class, type, unit, range, processor, offset (JSON-able)."""
     by_name = {s.name: s for s in program.states}
@@ -215,7 +200,7 @@ def render(program: ir.Program) -> list[GeneratedFile]:
     trace += [_trace_item(statics[(st.processor, st.name)], st.type) for st in program.statics]
     layout = program.trace_layout()
     monitor = monitor_table(program)
-    ext = _extensions(program) if _uses_extensions(program) else []
+    ext = _extensions(program) if printer.extensions else []
     context = {
         "header": header_lines(program),
         "model": program.name,

@@ -71,6 +71,7 @@ class PythonPrinter:
         self.loop_ranges: dict[str, tuple[int, int]] = {}  # loop variable -> (min, max)
         self.temp = 0
         self.locals: dict[str, Type] = {}  # the latest declaration of each local name
+        self.extensions: set[str] = set()  # extension functions printed so far
 
     # --- expressions -------------------------------------------------------------------------
 
@@ -167,6 +168,7 @@ class PythonPrinter:
     def _e_Call(self, e: ir.Call) -> str:
         args = [self.expr(a) for a in e.args]
         if e.extension:
+            self.extensions.add(e.func)
             return f"_x_{ident(e.func)}({', '.join(args)})"
         f = e.func
         if f == "abs":
