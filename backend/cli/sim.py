@@ -1,12 +1,16 @@
-"""`dd-designer sim SCENARIO [--seconds S] [--seed N] [--controller python|cpp] [--trace FILE] [--json]`.
+"""`dd-designer sim SCENARIO [--seconds S] [--seed N] [--controller python|cpp] [--trace FILE] [--json]
+[--stream URL [--token T] [--speed X]]`.
 
-Runs a scenario headless and prints its metrics. Exit 0 after a complete run, 1 when a controller
+Runs a scenario headless and prints its metrics; with `--stream` it also pushes its monitoring
+stream to a service's ingest endpoint (`ws://HOST:PORT/ws/ingest/NAME`), so that the dashboard
+shows a run the service did not start. Exit 0 after a complete run, 1 when a controller
 faulted (the robot, the cycle and the state are named, the trace so far is saved), 2 when the
 scenario or one of its models cannot be used (the file and the field are named).
 """
 
 import json
 import math
+import os
 import sys
 from pathlib import Path
 
@@ -24,6 +28,13 @@ def register(subparsers) -> None:
     p.add_argument("--controller", choices=["python", "cpp"], help="controller target for every team")
     p.add_argument("--trace", metavar="FILE", help="write the trace (.npz) to FILE")
     p.add_argument("--json", action="store_true", help="print the metrics as JSON")
+    p.add_argument(
+        "--stream", metavar="URL", help="push the monitoring stream to ws://HOST:PORT/ws/ingest/NAME"
+    )
+    p.add_argument("--token", help="API token for --stream (default: $DD_TOKEN)")
+    p.add_argument(
+        "--speed", type=float, default=0.0, help="with --stream: pace at SPEED x real time (0: flat out)"
+    )
     p.set_defaults(func=run)
 
 
@@ -42,7 +53,13 @@ def run(args) -> int:
     except ScenarioError as error:
         print(error, file=sys.stderr)
         return 2
-    result = engine.run(progress_bar() if sys.stderr.isatty() else None)
+    bar = progress_bar() if sys.stderr.isatty() else None
+    if args.stream:
+        result = stream(engine, args.stream, args.token or os.environ.get("DD_TOKEN"), args.speed, bar)
+        if result is None:
+            return 2
+    else:
+        result = engine.run(bar)
     if sys.stderr.isatty():
         print(file=sys.stderr)
     fault = result.fault
@@ -66,6 +83,25 @@ def run(args) -> int:
         if result.trace_path is not None and fault is None:
             print(f"trace: {result.trace_path}")
     return 1 if fault is not None else 0
+
+
+def stream(engine: Engine, url: str, token: str | None, speed: float, bar):
+    """Runs the engine while pushing every cycle to the service; None when it cannot connect."""
+    from backend.jobs.simulation import run_engine
+    from backend.monitoring.source import MonitorSource
+
+    try:
+        source = MonitorSource(url, token=token)
+    except Exception as exc:  # refused, a bad address, or the handshake's 401/403/404: say which
+        print(f"error: cannot stream to {url}: {exc}", file=sys.stderr)
+        return None
+    total = max(engine.total_cycles, 1)
+    try:
+        return run_engine(
+            engine, lambda done, _: bar(round(done * total), total) if bar else None, source, speed
+        )
+    finally:
+        source.close()
 
 
 def summary(m: dict) -> str:
