@@ -40,6 +40,9 @@ _SIGNATURES = {
     "ddc_public_values": ([ctypes.c_void_p, _PD, ctypes.c_int], ctypes.c_int),
     "ddc_get_actuators": ([ctypes.c_void_p, _PD, ctypes.c_int], ctypes.c_int),
     "ddc_sensor_values": ([], ctypes.c_int),
+    "ddc_get_state": ([ctypes.c_void_p, ctypes.c_char_p, _PD, ctypes.c_int], ctypes.c_int),
+    "ddc_set_state": ([ctypes.c_void_p, ctypes.c_char_p, _PD, ctypes.c_int], ctypes.c_int),
+    "ddc_set_sensor": ([ctypes.c_void_p, ctypes.c_int, _PD, ctypes.c_int], ctypes.c_int),
     "ddc_time_steps": ([ctypes.c_void_p, ctypes.c_long, _PD], None),
     "ddc_cycle": ([ctypes.c_void_p, _PD, _PD, ctypes.POINTER(ctypes.c_int), _PD], ctypes.c_int),
 }

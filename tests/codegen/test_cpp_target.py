@@ -326,3 +326,27 @@ def test_fixed_period_loop_sleeps_to_deadlines_and_counts_overruns(tmp_path):
     )
     overruns = int(late.stderr.split(" overruns")[0].rsplit(" ", 1)[1])
     assert overruns > 0
+
+
+def test_c_abi_by_name_and_index():
+    import ctypes
+
+    prog = goalkeeper()
+    cls = load_cpp_controller(prog)
+    lib = cls._lib
+    h = lib.ddc_create()
+    try:
+        buf = (ctypes.c_double * 8)()
+        assert lib.ddc_get_state(h, b"a_keep", buf, 8) == 1 and buf[0] == 1.0
+        assert lib.ddc_get_state(h, b"nope", buf, 8) == -1
+        buf[0] = 2.0
+        assert lib.ddc_set_state(h, b"goalie.mode", buf, 1) == 0
+        assert lib.ddc_get(h, lib.ddc_slot(b"goalie.mode"), buf, 8) == 1 and buf[0] == 2.0
+        values = (ctypes.c_double * 8)(*[0.5] * 8)
+        assert lib.ddc_set_sensor(h, 0, values, 8) == 0  # ir
+        assert lib.ddc_set_sensor(h, 0, values, 7) == -1  # wrong size
+        assert lib.ddc_set_sensor(h, lib.ddc_sensor_count(), values, 1) == -1  # not a sensor
+        assert lib.ddc_get_state(h, b"ir", buf, 8) == 8 and list(buf) == [0.5] * 8
+        assert lib.ddc_param(b"GAMMA") >= 0 and lib.ddc_get_param(h, lib.ddc_param(b"GAMMA")) == 0.1
+    finally:
+        lib.ddc_destroy(h)

@@ -262,6 +262,14 @@ int ddc_set(void* h, int i, const double* in, int n) {
     return 0;
 }
 
+// By name: a state, or a static as "processor.name"; the same results as ddc_get / ddc_set.
+int ddc_get_state(void* h, const char* name, double* out, int cap) { return ddc_get(h, ddc_slot(name), out, cap); }
+int ddc_set_state(void* h, const char* name, const double* in, int n) { return ddc_set(h, ddc_slot(name), in, n); }
+// Sensor i (0 .. ddc_sensor_count() - 1, platform order) from in[0 .. n).
+int ddc_set_sensor(void* h, int i, const double* in, int n) {
+    return (i >= 0 && i < 19) ? ddc_set(h, i, in, n) : -1;
+}
+
 int ddc_trace(void* h, double* out, int cap) {
     if (cap < static_cast<int>(dd_model::TRACE_SIZE)) return -1;
     dd_model::dd_trace(state(h), out);
