@@ -59,8 +59,22 @@ def test_hostile_names_are_rejected(name, where):
 
 
 # Names a model may use that are keywords, builtins or standard names in a target.
-COLLIDING = ["class", "def", "lambda", "None", "True", "self", "std", "main", "delete", "new", "template"]
+COLLIDING = [
+    "step",
+    "class",
+    "def",
+    "lambda",
+    "None",
+    "True",
+    "self",
+    "std",
+    "main",
+    "delete",
+    "new",
+    "template",
+]
 COLLIDING += ["print", "list", "len", "range", "errno", "NULL", "INFINITY", "sa_handler", "int32_t", "ddrt"]
+COLLIDING += ["trace", "cycle_count", "params"]
 
 
 def colliding_model() -> dict:
@@ -126,9 +140,9 @@ def test_colliding_names_and_hostile_text_compile_import_and_agree():
 
     ctl = load_controller(program)()
     ctl.step({"ball_dist": 2.0})
-    assert ctl.get("class") == 2.0 + 1.0  # the state named `class`: list + float(print)
+    assert ctl.get("step") == 2.0 + 1.0  # the state named `step`: list + float(print)
     assert ctl.get("ball_seen") is False
-    unit = next(m["unit"] for m in ctl.MONITOR if m["name"] == "class")
+    unit = next(m["unit"] for m in ctl.MONITOR if m["name"] == "step")
     assert unit == 'm"); x("'
     assert not SENTINEL.exists()
 

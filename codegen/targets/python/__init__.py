@@ -118,8 +118,8 @@ def render(program: ir.Program) -> list[GeneratedFile]:
     for s in program.states_of(StateClass.SENSOR):
         a, t = attr[s.name], s.type
         conv = _CONV[t.base]
-        value = f"_array(v, {t.dims!r}, {conv})" if t.dims else f"{conv}(v)"
-        step_in += [f"v = _get({s.name!r})", f"{a} = self.{a} if v is None else {value}"]
+        value = f"_array(_v, {t.dims!r}, {conv})" if t.dims else f"{conv}(_v)"
+        step_in += [f"_v = _get({s.name!r})", f"{a} = self.{a} if _v is None else {value}"]
     sensors = {s.name for s in program.states_of(StateClass.SENSOR)}
 
     mates_in = [
@@ -131,8 +131,8 @@ def render(program: ir.Program) -> list[GeneratedFile]:
         for s in program.public:
             conv = _CONV[s.type.base]
             mates_in += [
-                f"    v = _mget({s.name!r})",
-                f"    _m_{attr[s.name]} = [] if v is None else list(map({conv}, v))[:{program.team_size}]",
+                f"    _v = _mget({s.name!r})",
+                f"    _m_{attr[s.name]} = [] if _v is None else list(map({conv}, _v))[:{program.team_size}]",
             ]
 
     loads = [f"{attr[s.name]} = self.{attr[s.name]}" for s in program.states if s.name not in sensors]
