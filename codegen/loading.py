@@ -53,13 +53,19 @@ def validation_diagnostics(exc: ValidationError, source: str, data: Any = None) 
         # Pydantic reports a union's every branch; the tag in the location only adds noise.
         loc = tuple(p for p in loc if p not in ("str", "dict[str,any]", "list[any]", "bool", "int", "float"))
         message = err["msg"].removeprefix("Value error, ")
+        if loc and loc[-1] == "[key]" and (isinstance(err.get("input"), bool) or err.get("input") is None):
+            # YAML 1.1 reads unquoted on/off/yes/no/true/false/null as booleans or null.
+            message += f" ({err.get('input')!r} is how YAML reads an unquoted ON, OFF, YES, NO or NULL: quote the name)"
         name = _document_name(data, loc)
         where = {}
         if name and loc[0] == "processors":
             where["processor"] = name
         elif name:
             where["state"] = name
-        diagnostics.append(error("E001", f"{source}: {location(loc)}: {message}", **where))
+        place = location(loc)
+        if len(loc) >= 2 and loc[-1] == "[key]":
+            place = f"{location(loc[:-2])}, the name {loc[-2]!r}"
+        diagnostics.append(error("E001", f"{source}: {place}: {message}", **where))
     return diagnostics
 
 

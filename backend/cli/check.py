@@ -1,6 +1,7 @@
 """`dd-designer check MODEL [--json]`: the diagnostics and the schedule of a model file.
 
-Exit 0 when there is no error, 1 when there is (warnings do not fail), 2 when the file cannot be read.
+Exit 0 when there is no error, 1 when there is (warnings do not fail); a file that cannot be read
+is an error (E000) like any other.
 """
 
 import json

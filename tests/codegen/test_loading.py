@@ -75,3 +75,10 @@ def test_nested_yaml_bomb_is_refused(tmp_path):
         assert str(f) in str(exc)
     else:  # pragma: no cover - PyYAML parsed it; the checker must still answer
         assert not check_document(read_structured(f)).ok
+
+
+def test_an_unquoted_yaml_boolean_as_a_name_says_to_quote_it():
+    doc = base()
+    doc["parameters"] = yaml.safe_load("{ON: true, G: 0.1, N: 3}")
+    (d,) = check_document(doc).diagnostics
+    assert "parameters, the name True" in d.message and "quote the name" in d.message
