@@ -11,6 +11,8 @@ import hashlib
 import json
 from typing import Any
 
+import yaml
+
 from backend.core.config import Limits
 
 
@@ -127,3 +129,21 @@ def from_yaml_value(value: Any, path: str = "") -> Any:
     if value is None or isinstance(value, str | int | float | bool):
         return value
     raise DocumentError(["file"], f"{path or 'document'}: {type(value).__name__} is not a JSON value")
+
+
+def parse_file(filename: str, data: bytes, limits: Limits) -> dict[str, Any]:
+    """A model document from an uploaded file: JSON if it is named *.json, else YAML (which reads
+    JSON too). Problems are DocumentErrors located at `file`."""
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise DocumentError(["file"], f"not UTF-8 text: {exc}") from None
+    try:
+        loaded = json.loads(text) if filename.lower().endswith(".json") else yaml.safe_load(text)
+    except (ValueError, yaml.YAMLError) as exc:
+        raise DocumentError(["file"], f"{filename}: not valid YAML/JSON: {exc}") from None
+    if not isinstance(loaded, dict):
+        raise DocumentError(["file"], f"{filename}: a model document must be a mapping at the top level")
+    # Bound size and depth before converting: nested YAML aliases expand far beyond the file size.
+    check_shape(loaded, limits, ["file"])
+    return from_yaml_value(loaded)

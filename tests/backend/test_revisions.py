@@ -131,3 +131,33 @@ def test_a_stored_check_result_of_another_shape_does_not_break_reading(admin, mo
         revision.check_result = {"ok": True, "diagnostics": [{"severity": "hint"}], "schedule": []}
     answer = admin.get(f"/api/models/{model['id']}/revisions/{model['head']}")
     assert answer.status_code == 200 and answer.json()["check"] is None
+
+
+def test_an_uploaded_file_is_saved_as_a_revision(admin, model):
+    import yaml
+
+    mid = model["id"]
+    document = sample_document(code="x = 7;\n")
+    upload = {"file": ("demo.yaml", yaml.safe_dump(document).encode(), "application/yaml")}
+    saved = admin.post(f"/api/models/{mid}/revisions/import", files=upload, data={"base": str(model["head"])})
+    assert saved.status_code == 201, saved.text
+    assert saved.json()["document"] == document
+    assert saved.json()["message"] == "Imported from demo.yaml" and saved.json()["parent"] == model["head"]
+    stale = admin.post(f"/api/models/{mid}/revisions/import", files=upload, data={"base": str(model["head"])})
+    assert stale.status_code == 409 and stale.json()["head"]["id"] == saved.json()["id"]
+    kept = admin.post(
+        f"/api/models/{mid}/revisions/import",
+        files=upload,
+        data={"base": str(model["head"]), "branch": "upload", "message": "from disk"},
+    )
+    assert (
+        kept.status_code == 201
+        and kept.json()["branch"] == "upload"
+        and kept.json()["message"] == "from disk"
+    )
+    bad = admin.post(
+        f"/api/models/{mid}/revisions/import",
+        files={"file": ("x.json", b"{", "application/json")},
+        data={"base": str(model["head"])},
+    )
+    assert bad.status_code == 422 and bad.json()["detail"][0]["loc"] == ["file"]

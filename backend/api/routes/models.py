@@ -16,7 +16,7 @@ from backend.api.wire import model_detail
 from backend.checking import check_or_none
 from backend.crud import models as crud
 from backend.crud.revisions import get_revision, head_of
-from backend.documents import DocumentError, check_shape, enforce_limits, from_yaml_value
+from backend.documents import DocumentError, enforce_limits, parse_file
 from backend.models import User
 from backend.schemas import (
     Message,
@@ -77,23 +77,6 @@ def create_model(
     return _create(session, settings, user, body.name, body.document, body.message, body.visibility)
 
 
-def _parse_upload(filename: str, data: bytes) -> dict:
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        raise DocumentError(["file"], f"not UTF-8 text: {exc}") from None
-    try:
-        if filename.lower().endswith(".json"):
-            loaded = json.loads(text)
-        else:
-            loaded = yaml.safe_load(text)  # YAML 1.1 is a superset of JSON: .yaml, .yml, anything else
-    except (ValueError, yaml.YAMLError) as exc:
-        raise DocumentError(["file"], f"{filename}: not valid YAML/JSON: {exc}") from None
-    if not isinstance(loaded, dict):
-        raise DocumentError(["file"], f"{filename}: a model document must be a mapping at the top level")
-    return loaded
-
-
 @router.post(
     "/import",
     summary="Import a model file",
@@ -111,10 +94,7 @@ def import_model(
 ) -> ModelDetail:
     """Create a model from an uploaded YAML or JSON file (the same document `dd-designer check` reads)."""
     filename = file.filename or "upload"
-    raw = _parse_upload(filename, file.file.read())
-    # Bound size and depth before converting: nested YAML aliases expand far beyond the file size.
-    check_shape(raw, settings.limits, ["file"])
-    document = from_yaml_value(raw)
+    document = parse_file(filename, file.file.read(), settings.limits)
     name = name.strip() if name and name.strip() else None
     return _create(session, settings, user, name, document, f"Imported from {filename}", visibility)
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from fastapi import APIRouter, HTTPException, Query, status
+from fastapi import APIRouter, File, Form, HTTPException, Query, UploadFile, status
 from fastapi.responses import JSONResponse
 
 from backend.api.deps import CurrentUser, Reader, SessionDep, SettingsDep
@@ -12,7 +12,7 @@ from backend.api.permissions import authorize
 from backend.api.wire import revision_public, revision_summaries
 from backend.checking import check_or_none
 from backend.crud import revisions as crud
-from backend.documents import DocumentError, enforce_limits
+from backend.documents import DocumentError, enforce_limits, parse_file
 from backend.schemas import (
     BranchName,
     BranchPublic,
@@ -103,24 +103,25 @@ def save_revision(
     The checker runs on every save and its answer is stored with the revision (`ok`, `check`).
     A document with errors is stored as well, so that no work is lost; `ok` is then false.
     """
+    return _store(
+        session, settings, user, model_id, body.base, body.document, body.message, body.branch or branch
+    )
+
+
+def _store(
+    session, settings, user, model_id: int, base_id: int, document: dict, message: str, branch: str | None
+):
     model, _role = authorize(session, user, model_id, "write", anonymous_read=settings.allow_anonymous_read)
-    enforce_limits(body.document, settings.limits)
-    base = crud.get_revision(session, model.id, body.base)
+    enforce_limits(document, settings.limits)
+    base = crud.get_revision(session, model.id, base_id)
     if base is None:
-        raise DocumentError(["body", "base"], f"revision {body.base} is not a revision of model {model_id}")
+        raise DocumentError(["body", "base"], f"revision {base_id} is not a revision of model {model_id}")
     # End the reading transaction before the (possibly slow) check: on SQLite a writer session holds
     # the write lock from its first statement, and the check needs no database.
     session.commit()
-    check = check_or_none(body.document)
+    check = check_or_none(document)
     outcome = crud.save(
-        session,
-        model,
-        base=base,
-        document=body.document,
-        message=body.message,
-        branch=body.branch or branch,
-        author=user,
-        check=check,
+        session, model, base=base, document=document, message=message, branch=branch, author=user, check=check
     )
     if isinstance(outcome, crud.Stale):
         conflict = Conflict(
@@ -130,3 +131,35 @@ def save_revision(
         )
         return JSONResponse(conflict.model_dump(mode="json"), status_code=status.HTTP_409_CONFLICT)
     return revision_public(session, outcome.revision)
+
+
+@router.post(
+    "/revisions/import",
+    summary="Save an uploaded file as a revision",
+    response_model=RevisionPublic,
+    status_code=status.HTTP_201_CREATED,
+    responses={
+        **NOT_FOUND,
+        403: {"model": Message, "description": "Saving takes the editor or owner role."},
+        409: {
+            "model": Conflict,
+            "description": "The branch head is not `base` any more; nothing was stored.",
+        },
+        413: {"description": "A limit (body size, processors, code length) was exceeded."},
+    },
+)
+def import_revision(
+    model_id: int,
+    file: Annotated[UploadFile, File(description="A model document, YAML (.yaml/.yml) or JSON (.json).")],
+    base: Annotated[int, Form(description="The revision the file's content was based on.")],
+    user: CurrentUser,
+    session: SessionDep,
+    settings: SettingsDep,
+    message: Annotated[str | None, Form(max_length=10_000)] = None,
+    branch: Annotated[BranchName | None, Form()] = None,
+):
+    """Like saving a revision, with the document read from an uploaded YAML or JSON file."""
+    filename = file.filename or "upload"
+    document = parse_file(filename, file.file.read(), settings.limits)
+    text = message if message is not None else f"Imported from {filename}"
+    return _store(session, settings, user, model_id, base, document, text, branch)
