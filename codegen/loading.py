@@ -64,7 +64,7 @@ def validation_diagnostics(exc: ValidationError, source: str, data: Any = None) 
             where["state"] = name
         place = location(loc)
         if len(loc) >= 2 and loc[-1] == "[key]":
-            place = f"{location(loc[:-2])}, the name {loc[-2]!r}"
+            place = f"{location(loc[:-2])}, the name {err.get('input')!r}"
         diagnostics.append(error("E001", f"{source}: {place}: {message}", **where))
     return diagnostics
 
