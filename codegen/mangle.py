@@ -194,6 +194,12 @@ _GENERATED = frozenset(
         "EOF",
     ]
 )
+# The members of the generated Python Controller and C++ State besides the model's names.
+_MEMBERS = frozenset(
+    ["step", "reset", "get", "set", "set_param", "params", "public", "trace", "cycle_count"]
+    + ["MODEL", "REVISION", "SENSORS", "ACTUATORS", "PUBLIC", "PARAMETERS", "TRACE_SIZE", "TEAM_SIZE"]
+    + ["dd_defaults", "dd_trace"]
+)
 
 
 @cache
@@ -205,7 +211,7 @@ def _macros() -> frozenset[str]:
 
 def reserved() -> frozenset[str]:
     """Every identifier a model name must not become verbatim in Python or C++."""
-    return _PYTHON | _CPP_KEYWORDS | _GENERATED | _macros()
+    return _PYTHON | _CPP_KEYWORDS | _GENERATED | _MEMBERS | _macros()
 
 
 @cache
