@@ -196,9 +196,9 @@ _GENERATED = frozenset(
 )
 # The members of the generated Python Controller and C++ State besides the model's names.
 _MEMBERS = frozenset(
-    ["step", "reset", "get", "set", "set_param", "params", "public", "trace", "cycle_count"]
-    + ["MODEL", "REVISION", "SENSORS", "ACTUATORS", "PUBLIC", "PARAMETERS", "TRACE_SIZE", "TEAM_SIZE"]
-    + ["dd_defaults", "dd_trace"]
+    {"step", "reset", "get", "set", "set_param", "params", "public", "trace", "cycle_count"}
+    | {"MODEL", "REVISION", "SENSORS", "ACTUATORS", "PUBLIC", "PARAMETERS", "TRACE_SIZE", "TEAM_SIZE"}
+    | {"dd_defaults", "dd_trace"}
 )
 
 
