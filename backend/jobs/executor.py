@@ -134,10 +134,15 @@ class LocalExecutor(Executor):
                 for process in workers:
                     process.terminate()
             pool.shutdown(wait=True, cancel_futures=True)
+            self._pool = None  # see below: the pool's call queue holds semaphores too
         self._queue.put(None)
         self._drain.join(timeout=5)
         self._queue.close()
         self._queue.join_thread()
+        # Drop the queues now: their semaphores are released when they are collected, and uvicorn
+        # ends the process by re-raising SIGTERM, with no collection at exit; the resource tracker
+        # would then warn about "leaked semaphore objects".
+        self._queue = None
 
 
 # --- Dask distributed ---------------------------------------------------------------------------

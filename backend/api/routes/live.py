@@ -5,32 +5,31 @@
 - `/ws/ingest/{name}`: a source pushes a run (a command-line simulation, a robot program).
 - `/ws/jobs/{id}`: a job's progress until it finishes.
 
-Authentication is the REST API's: the session cookie or `Authorization: Bearer TOKEN`. A refused
-connection is accepted and closed with code 4000 + the HTTP status (4401, 4403, 4404, 4409) and the
-reason, so that a client can tell why.
+Who may connect, and how a refusal looks: backend/api/connections.py.
 """
 
 from __future__ import annotations
 
 import asyncio
-import contextlib
-import json
 import time
-from collections.abc import Awaitable, Callable
-from typing import Any
 
 from fastapi import APIRouter, HTTPException, WebSocket, WebSocketDisconnect
-from fastapi.security import HTTPAuthorizationCredentials
 
-from backend.api.deps import get_optional_user
-from backend.api.permissions import authorize
+from backend.api.connections import (
+    Refused,
+    authorize_model,
+    close_quietly,
+    in_db,
+    open_connection,
+    reader_of,
+    strict_json,
+    until_disconnect,
+    user_of,
+)
 from backend.api.routes.jobs import get_hub, get_jobs, readable_job
-from backend.checking import CHECKER_CRASH
-from backend.core.db import Database
 from backend.crud.revisions import head_of
-from backend.documents import DocumentError, enforce_limits
+from backend.drafts import Draft
 from backend.jobs.service import TERMINAL, snapshot
-from backend.models import Model, User
 from backend.monitoring.frames import FrameError, parse_frames, robot_widths
 from backend.monitoring.hub import MAX_BATCH, RunConflict
 
@@ -40,168 +39,7 @@ router = APIRouter()
 MAX_INGEST_ERRORS = 100
 
 
-class Refused(Exception):
-    def __init__(self, status: int, reason: str):
-        super().__init__(reason)
-        self.code, self.reason = 4000 + status, reason[:120]  # a close reason is at most 123 bytes
-
-
-def _user(websocket: WebSocket, session) -> User | None:
-    header = websocket.headers.get("authorization", "")
-    scheme, _, credentials = header.partition(" ")
-    bearer = None
-    if scheme.lower() == "bearer" and credentials:
-        bearer = HTTPAuthorizationCredentials(scheme="Bearer", credentials=credentials.strip())
-    try:
-        return get_optional_user(websocket, session, bearer, None)  # type: ignore[arg-type]
-    except HTTPException as exc:
-        raise Refused(exc.status_code, str(exc.detail)) from None
-
-
-def _reader(websocket: WebSocket, session) -> User | None:
-    user = _user(websocket, session)
-    if user is None and not websocket.app.state.settings.allow_anonymous_read:
-        raise Refused(401, "sign in (POST /api/auth/login) or send an API token")
-    return user
-
-
-def _authorize(session, user: User | None, model_id: int, capability: str, anonymous: bool) -> Model:
-    try:
-        model, _role = authorize(session, user, model_id, capability, anonymous_read=anonymous)  # type: ignore[arg-type]
-    except HTTPException as exc:
-        raise Refused(exc.status_code, str(exc.detail)) from None
-    return model
-
-
-async def _in_db(websocket: WebSocket, work: Callable[[Any], Any]) -> Any:
-    """Run `work(session)` in a worker thread (the ORM is synchronous)."""
-    db: Database = websocket.app.state.db
-
-    def run():
-        with db.session() as session:
-            return work(session)
-
-    return await asyncio.to_thread(run)
-
-
-async def _open(websocket: WebSocket, work: Callable[[Any], Any]) -> tuple[bool, Any]:
-    """Accept, then authorize with `work(session)`; on Refused close with its code."""
-    await websocket.accept()
-    try:
-        return True, await _in_db(websocket, work)
-    except Refused as refused:
-        await websocket.close(code=refused.code, reason=refused.reason)
-        return False, None
-
-
-async def _until_disconnect(websocket: WebSocket, send_loop: Awaitable[None]) -> None:
-    """Run `send_loop` until it ends or the client goes away (whatever it sends is ignored)."""
-
-    async def receive():
-        while (await websocket.receive())["type"] != "websocket.disconnect":
-            pass
-
-    tasks = [asyncio.ensure_future(send_loop), asyncio.ensure_future(receive())]
-    try:
-        done, _pending = await asyncio.wait(tasks, return_when=asyncio.FIRST_COMPLETED)
-        for task in done:
-            if task.exception() is not None and not isinstance(
-                task.exception(), WebSocketDisconnect | RuntimeError
-            ):
-                raise task.exception()  # type: ignore[misc]
-    finally:
-        for task in tasks:
-            task.cancel()
-        for task in tasks:
-            with contextlib.suppress(BaseException):
-                await task
-
-
-async def _close(websocket: WebSocket) -> None:
-    with contextlib.suppress(Exception):
-        await websocket.close()
-
-
 # --- live validation ----------------------------------------------------------------------------
-
-
-def _no_constants(name: str):
-    raise ValueError(f"{name} is not JSON")
-
-
-class Draft:
-    """The draft of one editor connection and its own Checker, which remembers the last draft so
-    that a one-processor edit re-checks only that processor (Checker.edit_code)."""
-
-    def __init__(self, document: dict[str, Any] | None, limits):
-        from codegen.check import Checker
-
-        self.document, self.limits, self.checker, self.seq = document, limits, Checker(), 0
-        self.edit: tuple[str, str] | None = None  # the processor edit to check next, if any
-
-    def apply(self, text: str) -> tuple[Any, dict[str, Any] | None]:
-        """(seq, None) with the draft updated, or (seq, an error frame's fields)."""
-        self.edit = None
-        try:
-            message = json.loads(text, parse_constant=_no_constants)
-        except ValueError as exc:
-            return None, {"error": f"not a JSON message: {exc}", "loc": []}
-        if not isinstance(message, dict):
-            return None, {"error": "a message is a JSON object: {document} or {processor, code}", "loc": []}
-        seq = message.get("seq")
-        if "document" in message:
-            document = message["document"]
-            try:
-                enforce_limits(document, self.limits, ["document"])
-            except DocumentError as exc:
-                return seq, {"error": exc.message, "loc": exc.loc}
-            self.document = document
-            return seq, None
-        if "processor" in message or "code" in message:
-            name, code = message.get("processor"), message.get("code")
-            if not isinstance(name, str):
-                return seq, {"error": "processor must be a processor's name (a string)", "loc": ["processor"]}
-            if not isinstance(code, str):
-                return seq, {"error": "code must be the processor's new code (a string)", "loc": ["code"]}
-            if len(code) > self.limits.max_code_chars:
-                return seq, {
-                    "error": f"code longer than {self.limits.max_code_chars} characters",
-                    "loc": ["code"],
-                }
-            processors = (self.document or {}).get("processors")
-            target = next(
-                (p for p in processors or [] if isinstance(p, dict) and p.get("name") == name),
-                None,
-            )
-            if target is None:
-                return seq, {"error": f"no processor {name!r} in the draft", "loc": ["processor"]}
-            target["code"] = code
-            self.edit = (name, code)
-            return seq, None
-        return seq, {"error": "expected {document: MODEL} or {processor: NAME, code: TEXT}", "loc": []}
-
-    def check(self) -> dict[str, Any]:
-        try:
-            result = self.checker.edit_code(*self.edit) if self.edit else None
-            if result is None:  # a whole draft, or an edit the checker cannot apply to its last one
-                result = self.checker.check(self.document)
-            return result.to_json()
-        except Exception as exc:  # a checker bug must not close the editor's connection
-            return {
-                "ok": False,
-                "diagnostics": [
-                    {
-                        "severity": "error",
-                        "code": CHECKER_CRASH,
-                        "message": f"the checker failed: {type(exc).__name__}: {exc}",
-                        "processor": None,
-                        "state": None,
-                        "line": None,
-                        "column": None,
-                    }
-                ],
-                "schedule": [],
-            }
 
 
 @router.websocket("/ws/models/{model_id}/live")
@@ -213,12 +51,12 @@ async def live_validation(websocket: WebSocket, model_id: int) -> None:
     settings = websocket.app.state.settings
 
     def head(session):
-        user = _reader(websocket, session)
-        model = _authorize(session, user, model_id, "read", settings.allow_anonymous_read)
+        user = reader_of(websocket, session)
+        model = authorize_model(session, user, model_id, "read", settings.allow_anonymous_read)
         revision = head_of(session, model)
         return revision.document if revision is not None else None
 
-    ok, document = await _open(websocket, head)
+    ok, document = await open_connection(websocket, head)
     if not ok:
         return
     draft = Draft(document, settings.limits)
@@ -238,7 +76,10 @@ async def live_validation(websocket: WebSocket, model_id: int) -> None:
                     },
                 )
             else:
-                seq, error = draft.apply(text)
+                try:
+                    seq, error = draft.apply(strict_json(text))
+                except (ValueError, RecursionError) as exc:
+                    seq, error = None, {"error": f"not a JSON message: {exc}", "loc": []}
             if error is None and draft.document is None:
                 error = {"error": "no draft yet: send {document: MODEL} first", "loc": []}
             if error is not None:
@@ -277,15 +118,15 @@ async def watch_run(websocket: WebSocket, name: str) -> None:
     settings = websocket.app.state.settings
 
     def allowed(session):
-        user = _reader(websocket, session)
+        user = reader_of(websocket, session)
         run = hub.get(name)
         if run is None or run.ended:
             raise Refused(404, f"no live run {name}")
         if run.model_id is not None:
-            _authorize(session, user, run.model_id, "read", settings.allow_anonymous_read)
+            authorize_model(session, user, run.model_id, "read", settings.allow_anonymous_read)
         return run
 
-    ok, run = await _open(websocket, allowed)
+    ok, run = await open_connection(websocket, allowed)
     if not ok:
         return
     max_batch = _int_param(websocket, "max_batch", MAX_BATCH, 1, MAX_BATCH)
@@ -296,10 +137,10 @@ async def watch_run(websocket: WebSocket, name: str) -> None:
             await websocket.send_text(message)
 
     try:
-        await _until_disconnect(websocket, send_loop())
+        await until_disconnect(websocket, send_loop())
     finally:
         run.unsubscribe(subscriber)
-        await _close(websocket)
+        await close_quietly(websocket)
 
 
 # --- monitoring: ingest -------------------------------------------------------------------------
@@ -318,7 +159,7 @@ async def ingest(websocket: WebSocket, name: str) -> None:
             if key != run.key:
                 raise Refused(403, f"run {name} belongs to a job; its key is wrong")
         else:
-            if _user(websocket, session) is None:
+            if user_of(websocket, session) is None:
                 raise Refused(401, "sign in or send an API token to push a run")
         if run is not None and run.key is not None and not run.attached and not run.ended:
             run.attached = True
@@ -330,7 +171,7 @@ async def ingest(websocket: WebSocket, name: str) -> None:
         run.attached = True
         return run
 
-    ok, run = await _open(websocket, attach)
+    ok, run = await open_connection(websocket, attach)
     if not ok:
         return
     errors = 0
@@ -344,8 +185,8 @@ async def ingest(websocket: WebSocket, name: str) -> None:
                 if text is None:
                     raise FrameError("send JSON text messages")
                 try:
-                    data = json.loads(text, parse_constant=_no_constants)
-                except ValueError as exc:
+                    data = strict_json(text)
+                except (ValueError, RecursionError) as exc:
                     raise FrameError(f"not a JSON message: {exc}") from None
                 if run.description is None:
                     robot_widths(data)
@@ -377,7 +218,7 @@ async def watch_job(websocket: WebSocket, job_id: int) -> None:
     watch = None
 
     def current(session):
-        user = _reader(websocket, session)
+        user = reader_of(websocket, session)
         try:
             job = readable_job(session, user, job_id, settings.allow_anonymous_read)
         except HTTPException as exc:
@@ -388,7 +229,7 @@ async def watch_job(websocket: WebSocket, job_id: int) -> None:
     watch = events.watch(job_id)  # before reading the row, so that no change falls in between
     try:
         try:
-            state = await _in_db(websocket, current)
+            state = await in_db(websocket, current)
         except Refused as refused:
             await websocket.close(code=refused.code, reason=refused.reason)
             return
@@ -400,7 +241,7 @@ async def watch_job(websocket: WebSocket, job_id: int) -> None:
                 event = await watch.next()
                 await websocket.send_json(event)
 
-        await _until_disconnect(websocket, send_loop())
+        await until_disconnect(websocket, send_loop())
     finally:
         watch.close()
-        await _close(websocket)
+        await close_quietly(websocket)
