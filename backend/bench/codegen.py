@@ -63,17 +63,26 @@ def generation_times(program, repeats: int) -> dict[str, float]:
     return out
 
 
-def compile_time(program) -> float:
-    """Seconds for g++ to build the model's shared library from scratch (no cache)."""
+def compile_times(program) -> dict[str, float]:
+    """Seconds for g++ to build, from scratch (no cache), the model's shared library (the model and
+    its C ABI as one translation unit, as codegen.compile does) and the robot program."""
     from codegen.compile import FLAGS, WARNINGS, run_compiler
-    from codegen.targets.cpp import model_files
+    from codegen.targets import protocol
+    from codegen.targets.cpp import render
 
-    files = model_files(program)
+    files = render(program) + protocol.render(program)
+    name = next(f.path for f in files if f.path.endswith("_capi.cpp")).removesuffix("_capi.cpp")
     with tempfile.TemporaryDirectory(prefix="dd-bench-") as tmp:
         for f in files:
             (Path(tmp) / f.path).write_text(f.content)
-        sources = [f.path for f in files if f.path.endswith(".cpp")]
-        return run_compiler([*FLAGS, *WARNINGS, "-shared", "-fPIC", *sources, "-o", "lib.so"], Path(tmp))
+        (Path(tmp) / "_library.cpp").write_text(f'#include "{name}.cpp"\n#include "{name}_capi.cpp"\n')
+        library = run_compiler(
+            [*FLAGS, *WARNINGS, "-shared", "-fPIC", "_library.cpp", "-o", "lib.so"], Path(tmp)
+        )
+        robot = run_compiler(
+            [*FLAGS, *WARNINGS, "main.cpp", f"{name}.cpp", "platform_sim.cpp", "-o", "robot"], Path(tmp)
+        )
+    return {"library": library, "program": robot}
 
 
 def cycle_costs(program, cycles: int) -> dict[str, float]:
@@ -126,7 +135,7 @@ def measure(cycles: int, synthetic: int) -> dict:
     return {
         "generation_ms": generation,
         "all_targets_synthetic_s": sum(generation[f"synthetic{synthetic}"].values()) / 1e3,
-        "compile_s": {"goalkeeper": compile_time(models["goalkeeper"])},
+        "compile_s": compile_times(models["goalkeeper"]),
         "cycle": cycle_costs(models["goalkeeper"], cycles),
         "cycles": cycles,
     }
@@ -154,7 +163,10 @@ def run(args) -> int:
     print(
         f"  all targets, synthetic model: {r['all_targets_synthetic_s']:.2f} s (target < {TARGET_ALL_1000_S:g} s)"
     )
-    print(f"C++ compile time (goalkeeper library): {r['compile_s']['goalkeeper']:.2f} s")
+    comp = r["compile_s"]
+    print(
+        f"C++ compile time, goalkeeper: library {comp['library']:.2f} s, robot program {comp['program']:.2f} s"
+    )
     c = r["cycle"]
     print(f"goalkeeper cycle, median of {r['cycles']:,}:")
     print(f"  python {c['python_us']:8.2f} us   (target < {TARGET_US['python']:g} us)")
