@@ -11,6 +11,7 @@ import zipfile
 
 import pytest
 import yaml
+from websockets.exceptions import ConnectionClosed
 from websockets.sync.client import connect
 
 from backend.crud import models as crud_models
@@ -256,3 +257,32 @@ def test_benchmark_job_compares_two_revisions_over_the_same_seeds(server, owner)
     # Seeded runs are deterministic: the slower keeper's save rate differs from the original's.
     assert result["summary"]["revision"]["save_rate"] != result["summary"]["against"]["save_rate"]
     assert [a["name"] for a in done["artifacts"]] == ["benchmark.json"]
+
+
+def test_a_worker_that_dies_fails_its_job_and_the_next_job_gets_a_new_one(server, db, owner):
+    psutil = pytest.importorskip("psutil")
+    model = stored_model(db, "olga", synthetic_model(3000), name="huge")
+    job = owner.post(f"/api/models/{model['id']}/jobs", json={"kind": "generate"}).json()
+    wait_for(lambda: owner.get(f"/api/jobs/{job['id']}").json()["state"] == "running")
+    # The pool's workers are the children of the forkserver, a child of this process.
+    forkservers = [p for p in psutil.Process().children() if "forkserver" in " ".join(p.cmdline())]
+    workers = [worker for server_process in forkservers for worker in server_process.children()]
+    assert workers
+    for worker in workers:
+        worker.kill()
+    died = finished(owner, job["id"])
+    assert died["state"] == "failed" and died["error"] == "the worker process running the job died"
+    small = create_model(owner, goalkeeper())
+    again = owner.post(f"/api/models/{small['id']}/jobs", json={"kind": "check"}).json()
+    assert finished(owner, again["id"])["state"] == "succeeded"
+
+
+def test_job_progress_is_only_for_readers(server, db, owner):
+    model = create_model(owner, goalkeeper())
+    job = owner.post(f"/api/models/{model['id']}/jobs", json={"kind": "check"}).json()
+    stranger = {"Authorization": f"Bearer {token_for(db, 'nobody')}"}
+    url = f"{server.ws}/ws/jobs/{job['id']}"
+    with connect(url, additional_headers=stranger) as ws, pytest.raises(ConnectionClosed) as closed:
+        ws.recv(timeout=10)
+    assert closed.value.rcvd.code == 4404
+    finished(owner, job["id"])

@@ -196,6 +196,8 @@ def test_malformed_ingest_messages_get_an_error_and_the_stream_goes_on(server, t
         assert "not JSON" in json.loads(ws.recv(timeout=10))["error"]
         ws.send(json.dumps({"frames": [{"cycle": 0, "time": 0.0, "states": [[1.0, 2.0]]}, {"cycle": -1}]}))
         assert "frames[1].cycle" in json.loads(ws.recv(timeout=10))["error"]
+        ws.send(json.dumps({"cycle": 1, "time": 0.0, "states": [[1.0, 2.0]], "seq": 5}))
+        assert "unknown members ['seq']" in json.loads(ws.recv(timeout=10))["error"]
         ws.send(json.dumps({"cycle": 1, "time": 0.02, "states": [[1.0, 2.0]]}))
         with connect(f"{server.ws}/ws/ingest/bad", additional_headers=bearer(token)) as second:
             with pytest.raises(ConnectionClosed) as closed:
