@@ -107,17 +107,17 @@ def test_a_slow_check_does_not_hold_up_other_saves(admin, model, monkeypatch):
     one, else a long validation (or a save's check) would make every other save wait for it."""
     import codegen.check
 
-    real_check = codegen.check.check_document
+    real_check = codegen.check.Checker.check
     release = threading.Event()
     entered = threading.Event()
 
-    def check(document, **kwargs):
+    def check(self, document, **kwargs):
         if document.get("name") == "slow":
             entered.set()
             assert release.wait(30)
-        return real_check(document, **kwargs)
+        return real_check(self, document, **kwargs)
 
-    monkeypatch.setattr(codegen.check, "check_document", check)
+    monkeypatch.setattr(codegen.check.Checker, "check", check)
     with ThreadPoolExecutor(2) as pool:
         slow_validate = pool.submit(admin.post, "/api/validate", json={"document": sample_document("slow")})
         slow_save = pool.submit(

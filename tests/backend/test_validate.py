@@ -53,10 +53,10 @@ def test_saving_stores_the_same_answer_as_validate(admin):
 
 
 def test_a_checker_crash_is_a_diagnostic_not_a_500(admin, monkeypatch):
-    def crash(document, **kwargs):
+    def crash(self, document, **kwargs):
         raise ZeroDivisionError("boom")
 
-    monkeypatch.setattr(codegen.check, "check_document", crash)
+    monkeypatch.setattr(codegen.check.Checker, "check", crash)
     answer = admin.post("/api/validate", json={"document": {"name": "x"}})
     assert answer.status_code == 200
     [diagnostic] = answer.json()["diagnostics"]
