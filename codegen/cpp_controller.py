@@ -15,6 +15,7 @@ from codegen import ir
 from codegen.compile import build_library
 from codegen.document import StateClass
 from codegen.targets.python import monitor_table
+from codegen.targets.python.printer import parameter_value
 
 _D = ctypes.c_double
 _PD = ctypes.POINTER(ctypes.c_double)
@@ -215,7 +216,7 @@ def controller_class(program: ir.Program, library: Path) -> type[CppController]:
         "SENSORS": tuple(s.name for s in program.states_of(StateClass.SENSOR)),
         "ACTUATORS": tuple(sp.actuator for sp in program.superposition),
         "PUBLIC": tuple(s.name for s in program.public),
-        "PARAMETERS": {p.name: p.value for p in program.parameters},
+        "PARAMETERS": {p.name: parameter_value(p) for p in program.parameters},
         "TRACE_SIZE": sum(t.type.size for t in layout),
         "MONITOR": monitor_table(program),
         "_SLOTS": slots,

@@ -19,7 +19,7 @@ from codegen.document import StateClass
 from codegen.mangle import static_names
 from codegen.targets import GeneratedFile
 from codegen.targets.cpp.printer import CppPrinter, cpp_type, float_literal, literal, zero
-from codegen.targets.python.printer import ident
+from codegen.targets.python.printer import ident, parameter_value
 
 __all__ = ["FLAGS", "cpp_type", "render"]
 
@@ -191,7 +191,7 @@ def model_files(program: ir.Program) -> list[GeneratedFile]:
         "members": members,
         "hpp": f"{name}.hpp",
         "params": [
-            {"name": ident(p.name), "member": ident(p.name), "value": literal(p.value, p.type)}
+            {"name": ident(p.name), "member": ident(p.name), "value": literal(parameter_value(p), p.type)}
             for p in program.parameters
         ],
         "resets": resets,

@@ -23,7 +23,7 @@ from codegen.comment import comment_lines
 from codegen.document import StateClass
 from codegen.mangle import static_names
 from codegen.targets import GeneratedFile
-from codegen.targets.python.printer import PythonPrinter, float_literal, ident, literal, zero
+from codegen.targets.python.printer import PythonPrinter, float_literal, ident, literal, parameter_value, zero
 from codegen.types import Type
 
 __all__ = ["load_controller", "module_name", "monitor_table", "render"]
@@ -213,7 +213,7 @@ def render(program: ir.Program) -> list[GeneratedFile]:
         "sensor_names": tuple(s.name for s in program.states_of(StateClass.SENSOR)),
         "actuator_names": tuple(sp.actuator for sp in program.superposition),
         "public_names": tuple(s.name for s in program.public),
-        "param_defaults": {p.name: p.value for p in program.parameters},
+        "param_defaults": {p.name: parameter_value(p) for p in program.parameters},
         "trace_size": sum(s.type.size for s in layout),
         "monitor": monitor,
         "slots": slots,
@@ -224,7 +224,8 @@ def render(program: ir.Program) -> list[GeneratedFile]:
             *(f"_p_{ident(p.name)}" for p in program.parameters),
         ],
         "params": [
-            {"attr": f"_p_{ident(p.name)}", "default": literal(p.value, p.type)} for p in program.parameters
+            {"attr": f"_p_{ident(p.name)}", "default": literal(parameter_value(p), p.type)}
+            for p in program.parameters
         ],
         "inits": inits,
         "public": [{"name": s.name, "attr": attr[s.name]} for s in program.public],

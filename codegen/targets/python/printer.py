@@ -41,6 +41,14 @@ def literal(value, t: Type) -> str:
     return float_literal(float(value))
 
 
+def parameter_value(p: ir.Parameter):
+    """A parameter's value as both targets hold it: ints beyond 32 bits saturate, as `int(x)` does
+    (the checker does not bound int parameters; values set later go through the same rule)."""
+    if p.type.base == "int" and not isinstance(p.value, bool):
+        return max(-(2**31), min(2**31 - 1, int(p.value)))
+    return p.value
+
+
 def zero(t: Type) -> str:
     """A fresh zero (false) value of type t; arrays as (nested) lists."""
     z = {"float": "0.0", "int": "0", "bool": "False"}[t.base]
