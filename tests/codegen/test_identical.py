@@ -146,3 +146,17 @@ def _try_build(program) -> str | None:
     except CompileError as exc:
         return str(exc)
     return None
+
+
+def test_int_parameter_beyond_32_bits_saturates_in_both():
+    from tests.codegen.models import base
+
+    doc = base()
+    doc["parameters"]["N"] = 10_000_000_000
+    doc["processors"][3]["code"] = "t = s * 1e-12 * float(N) + float(N + 1);"
+    result = check_document(doc)
+    assert result.ok
+    python = load_controller(result.program)()
+    assert python.params["N"] == 2**31 - 1
+    report = verify(result.program, cycles=50, seed=2)
+    assert report.ok, describe(report)
