@@ -4,13 +4,19 @@ All robots and all beams are computed at once (`Sensors.read` gives a `SensorFra
 structure of arrays); `SensorFrame.robot(i)` and `read_sensors` give the per-robot dictionaries
 the controllers take. Noise comes from one numpy Generator drawn in a fixed order, so a seed
 gives the same readings on every run; without a generator the sensors are exact.
+
+By default the ray casting, vision and odometry run in the native kernel (sim/native, one call
+per cycle); the numpy code here is the reference it is tested against (`native=False`, or
+DD_SIM_NATIVE=0).
 """
 
+import ctypes
 from dataclasses import dataclass
 from dataclasses import field as dataclass_field
 
 import numpy as np
 
+from sim import native as native_kernel
 from sim.geometry import cast, cast_fans
 from sim.noise import GaussianTable, OdometryModel, VisionModel
 from sim.world import World, wrap
@@ -37,11 +43,13 @@ class SensorFrame:
         value = self.arrays[name][i]
         return value if self.kinds[name] is np.ndarray else self.kinds[name](value)
 
-    def robots(self) -> list[dict]:
-        """One dictionary per robot: float64 arrays, Python bools, ints and floats."""
+    def robots(self, lists: bool = False) -> list[dict]:
+        """One dictionary per robot: float64 arrays (lists of floats with `lists`), Python bools,
+        ints and floats. The engine takes lists: the controllers convert them element by element,
+        and a Python float converts several times faster than a numpy scalar."""
         columns = {}
         for name, values in self.arrays.items():
-            columns[name] = list(values) if self.kinds[name] is np.ndarray else values.tolist()
+            columns[name] = list(values) if self.kinds[name] is np.ndarray and not lists else values.tolist()
         names = list(columns)
         return [dict(zip(names, row, strict=True)) for row in zip(*columns.values(), strict=True)]
 
@@ -55,6 +63,7 @@ class Sensors:
         rng: np.random.Generator | None = None,
         vision: VisionModel | None = None,
         odometry: OdometryModel = OdometryModel(),
+        native: bool | None = None,
     ):
         platform = world.platform
         vision = vision or getattr(platform, "vision", None) or VisionModel()
@@ -92,6 +101,12 @@ class Sensors:
         if rng is not None:
             self.gauss = GaussianTable(rng)
             self._odo_scale = rng.normal(0.0, odometry.scale_error, n)
+        self._kernel = None
+        if native_kernel.enabled() if native is None else native:
+            self._kernel = native_kernel.library()
+            self._config = self._native_config()
+            self._bound: tuple = ()
+            self._uniform = np.empty((n, len(VISION_TARGETS)))
 
     def reset_odometry(self, indices=None) -> None:
         """Odometry starts again at the robots' present poses (after a restart or when joining)."""
@@ -99,9 +114,13 @@ class Sensors:
         self._odo_start[idx] = self.world.pose[idx]
         self._odo_last[idx] = self.world.pose[idx]
         self._odo_error[idx] = 0.0
-        self._odo_cos, self._odo_sin = np.cos(self._odo_start[:, 2]), np.sin(self._odo_start[:, 2])
+        # In place: the native kernel holds pointers to these arrays.
+        np.cos(self._odo_start[:, 2], out=self._odo_cos)
+        np.sin(self._odo_start[:, 2], out=self._odo_sin)
 
     def read(self) -> SensorFrame:
+        if self._kernel is not None:
+            return self._read_native()
         w, p = self.world, self.world.platform
         out: dict[str, np.ndarray] = {}
         noise = None
@@ -114,6 +133,96 @@ class Sensors:
         out["bumper"] = w.bumper.copy()
         out["robot_id"] = self.robot_id
         return SensorFrame({name: out[name] for name in self.names}, self.kinds)
+
+    def _native_config(self) -> native_kernel.SensorConfig:
+        """The kernel's view of the platform, the field and this object's odometry state."""
+        w, p, v, o = self.world, self.world.platform, self.vision, self.odometry
+        goals = np.ascontiguousarray(
+            np.stack([self._targets[k][:, j] for j in (1, 2) for k in (0, 1)], axis=1)
+        )
+        # Robot-frame beam directions (the numpy path rotates the same table).
+        self._native_arrays = keep = {
+            "beam_cos": np.ascontiguousarray(self._beam_cos),
+            "beam_sin": np.ascontiguousarray(self._beam_sin),
+            "ir_mounts": np.ascontiguousarray(p.ir_mounts, dtype=np.float64),
+            "ir_cos": np.ascontiguousarray(self._ir_cos),
+            "ir_sin": np.ascontiguousarray(self._ir_sin),
+            "segments": np.ascontiguousarray(w.segments, dtype=np.float64),
+            "normals": np.ascontiguousarray(w.normals, dtype=np.float64),
+            "posts": np.ascontiguousarray(w.posts, dtype=np.float64).reshape(-1, 3),
+            "goals": goals,
+            "odo_start": self._odo_start,
+            "odo_cos": self._odo_cos,
+            "odo_sin": self._odo_sin,
+            "odo_error": self._odo_error,
+            "odo_last": self._odo_last,
+            "odo_scale": np.ascontiguousarray(self._odo_scale, dtype=np.float64),
+        }
+        for name in ("odo_start", "odo_cos", "odo_sin", "odo_error", "odo_last"):
+            _check_buffer(name, keep[name])
+        c = native_kernel.SensorConfig()
+        c.n, c.beams, c.n_ir = w.n, p.laser_beams, len(p.ir_mounts)
+        c.n_segments, c.n_posts, c.all_round = len(w.segments), len(keep["posts"]), int(v.fov >= np.pi)
+        for name, array in keep.items():
+            setattr(c, name, array.ctypes.data)
+        c.laser_mount_x, c.laser_mount_y, c.laser_mount_phi = (float(m) for m in p.laser_mount)
+        c.laser_half, c.laser_max, c.laser_noise = p.laser_fov / 2, p.laser_max, p.laser_noise
+        c.ir_min, c.ir_max, c.ir_noise = float(p.ir_range[0]), float(p.ir_range[1]), p.ir_noise
+        c.radius, c.ball_radius = w.radius, w.physics.radius
+        c.fov, c.max_dist, c.angle_noise, c.dist_noise, c.dropout = (
+            v.fov, v.max_dist, v.angle_noise, v.dist_noise, v.dropout,
+        )  # fmt: skip
+        c.position_walk, c.heading_walk, c.heading_per_metre = (
+            o.position_walk, o.heading_walk, o.heading_per_metre,
+        )  # fmt: skip
+        return c
+
+    def _read_native(self) -> SensorFrame:
+        w, p = self.world, self.world.platform
+        n, beams, n_ir = w.n, p.laser_beams, len(p.ir_mounts)
+        bound = self._bound
+        if not bound or bound[0] is not w.pose or bound[1] is not w.active or bound[2] is not w.ball:
+            self._bind()
+        noise = uniform = None
+        if self.rng is not None:
+            # The same draws in the same order as the numpy path: the noise window, then dropouts.
+            noise = self.gauss.normal(1.0, (n, beams + n_ir + 11))
+            uniform = self.rng.random(out=self._uniform)
+        floats = np.empty(n * (beams + n_ir + 11))
+        seen = np.empty(4 * n, dtype=bool)
+        self._kernel.dds_read(
+            self._config_ref,
+            None if noise is None else noise.ctypes.data,
+            None if uniform is None else uniform.ctypes.data,
+            floats.ctypes.data,
+            seen.ctypes.data,
+        )
+        at = n * beams
+        out = {"laser": floats[:at].reshape(n, beams), "ir": floats[at : at + n * n_ir].reshape(n, n_ir)}
+        scalars = floats[at + n * n_ir :].reshape(11, n)
+        seen = seen.reshape(4, n)
+        for k, name in enumerate(VISION_TARGETS):
+            out[f"{name}_seen"] = seen[k]
+            out[f"{name}_angle"] = scalars[k]
+            out[f"{name}_dist"] = scalars[4 + k]
+        out["odo_x"], out["odo_y"], out["odo_phi"] = scalars[8], scalars[9], scalars[10]
+        out["bumper"] = w.bumper.copy()
+        out["robot_id"] = self.robot_id
+        return SensorFrame({name: out[name] for name in self.names}, self.kinds)
+
+    def _bind(self) -> None:
+        """Point the kernel at the world's present arrays (done again if the world replaces one)."""
+        w, c = self.world, self._config
+        for name, array, dtype, shape in (
+            ("pose", w.pose, np.float64, (w.n, 3)),
+            ("active", w.active, np.bool_, (w.n,)),
+            ("ball", w.ball, np.float64, (4,)),
+        ):
+            if array.dtype != dtype or array.shape != shape or not array.flags.c_contiguous:
+                raise ValueError(f"world.{name} must be a C-contiguous {np.dtype(dtype).name} array {shape}")
+            setattr(c, name, array.ctypes.data)
+        self._bound = (w.pose, w.active, w.ball)
+        self._config_ref = ctypes.byref(c)
 
     def _circles(self) -> np.ndarray:
         """Posts, active robots and the ball as circles (x, y, r)."""
@@ -231,7 +340,7 @@ class Sensors:
                 noise[:, 2] * o.heading_walk * np.sqrt(np.abs(wrap(moved[:, 2])))
                 + o.heading_per_metre * ds * ds
             )
-            self._odo_last = pose.copy()
+            self._odo_last[:] = pose
             scale = 1.0 + self._odo_scale
             forward, left, turned = (
                 forward * scale + error[:, 0],
@@ -239,6 +348,11 @@ class Sensors:
                 turned + error[:, 2],
             )
         out["odo_x"], out["odo_y"], out["odo_phi"] = forward, left, wrap(turned)
+
+
+def _check_buffer(name: str, array: np.ndarray) -> None:
+    if array.dtype != np.float64 or not array.flags.c_contiguous:
+        raise ValueError(f"sensor state {name} must be a C-contiguous float64 array")
 
 
 def _kind(type_text: str) -> type:

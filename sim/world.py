@@ -3,6 +3,8 @@
 All robots are one structure of arrays (pose (N, 3), speed (N, 2) as u, w) so that a step is a
 few numpy operations whatever the team size. The ball moves by swept tests against the
 walls, posts and robots, so it cannot pass through a thin post or a wall at the fixed step.
+The drive, the robots' contacts and the ball's free-rolling test run in the native kernel
+(sim/native) unless `native=False` (or DD_SIM_NATIVE=0): the numpy code is the reference.
 """
 
 import math
@@ -10,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sim import native as native_kernel
 from sim.contact import StaticCapsules, separate_pairs
 from sim.field import Field
 from sim.geometry import segment_normals, sweep_point
@@ -45,6 +48,7 @@ class World:
         team_names: list[str],
         dt: float = 0.02,
         ball_physics: BallPhysics = BallPhysics(),
+        native: bool | None = None,
     ):
         self.field, self.platform, self.dt = field, platform, dt
         self.physics = ball_physics
@@ -82,6 +86,44 @@ class World:
         self._static_hi = hi + ball_physics.radius
         self._robot_capsules = StaticCapsules(obstacles, self.radius + 0.1)
         self._ball_capsules = StaticCapsules(obstacles, ball_physics.radius)
+        self._native = None
+        if native_kernel.enabled() if native is None else native:
+            self._native = native_kernel.library()
+            self._native_setup()
+
+    def _native_setup(self) -> None:
+        b, caps = self.body, self._robot_capsules
+        f64 = np.ascontiguousarray
+        # Kept alive here: the kernel gets their addresses.
+        self._native_static = keep = [
+            f64(caps.a, dtype=np.float64),
+            f64(caps.e, dtype=np.float64),
+            f64(caps.radius, dtype=np.float64),
+            f64(caps.inv_length2, dtype=np.float64),
+            f64(caps.fallback, dtype=np.float64),
+            f64(np.concatenate([caps.lo, caps.hi]), dtype=np.float64),
+            f64(np.concatenate([self._static_lo, self._static_hi]), dtype=np.float64),
+            np.array([b.max_speed, b.max_turn, b.max_accel, b.max_turn_accel], dtype=np.float64),
+        ]
+        self._caps_args = [a.ctypes.data for a in keep[:5]] + [len(caps.a), keep[5].ctypes.data]
+        self._ball_boxes = keep[6].ctypes.data, len(self._static_lo)
+        self._limits = keep[7].ctypes.data
+        self._bound: tuple = ()
+
+    def _addresses(self) -> tuple:
+        """Addresses of pose, speed, active, bumper, ball (taken again if the world replaced one)."""
+        b = self._bound
+        same = b and b[0] is self.pose and b[1] is self.speed and b[2] is self.active
+        if same and b[3] is self.bumper and b[4] is self.ball:
+            return b[5]
+        arrays = (self.pose, self.speed, self.active, self.bumper, self.ball)
+        shapes = ((self.n, 3), (self.n, 2), (self.n,), (self.n,), (4,))
+        for name, a, shape in zip(("pose", "speed", "active", "bumper", "ball"), arrays, shapes, strict=True):
+            dtype = np.bool_ if name in ("active", "bumper") else np.float64
+            if a.dtype != dtype or a.shape != shape or not a.flags.c_contiguous:
+                raise ValueError(f"world.{name} must be a C-contiguous {np.dtype(dtype).name} array {shape}")
+        self._bound = (*arrays, tuple(a.ctypes.data for a in arrays))
+        return self._bound[5]
 
     # ----- placing things -----------------------------------------------------------------------
 
@@ -108,6 +150,13 @@ class World:
 
     def _drive(self, command: np.ndarray) -> None:
         b, dt = self.body, self.dt
+        if self._native is not None:
+            command = np.ascontiguousarray(command, dtype=np.float64)
+            if command.shape != (self.n, 3):
+                raise ValueError(f"commands must be ({self.n}, 3), not {command.shape}")
+            pose, speed, active, _, _ = self._addresses()
+            self._native.dds_drive(pose, speed, active, command.ctypes.data, self.n, self._limits, dt)
+            return
         # np.minimum/np.maximum rather than np.clip: its Python wrapper costs more than the work.
         target_u = np.minimum(np.maximum(command[:, 0], -b.max_speed), b.max_speed)
         target_w = np.minimum(np.maximum(command[:, 1], -b.max_turn), b.max_turn)
@@ -125,6 +174,12 @@ class World:
 
     def _separate_robots(self, iterations: int = 60) -> None:
         """Push robots out of walls, posts and each other until nothing overlaps."""
+        if self._native is not None:
+            pose, _, active, bumper, _ = self._addresses()
+            self._native.dds_separate(
+                pose, active, self.n, self.radius, BUMPER_RANGE, iterations, *self._caps_args, bumper
+            )
+            return
         idx = np.flatnonzero(self.active)
         self.bumper[:] = False
         if not len(idx):
@@ -174,17 +229,19 @@ class World:
     def _move_ball(self) -> None:
         ph, dt = self.physics, self.dt
         rb = ph.radius
+        reach = self.radius + rb
+        if self._free_roll(reach):
+            # Plain floats: the same IEEE operations as the array expressions, without their overhead.
+            x, y, vx, vy = self.ball.tolist()
+            speed = math.hypot(vx, vy)
+            if speed > 0.0:
+                scale = max(speed - ph.rolling_decel * dt, 0.0) / speed
+                vx, vy = vx * scale, vy * scale
+                self.ball[:] = (x + vx * dt, y + vy * dt, vx, vy)
+            return
         pos, vel = self.ball[:2].copy(), self.ball[2:].copy()
         idx = np.flatnonzero(self.active)
         robots = self.pose[idx, :2]
-        reach = self.radius + rb
-        if self._rolls_freely(pos, vel, robots, reach):
-            speed = math.hypot(vel[0], vel[1])
-            if speed > 0.0:
-                vel *= max(speed - ph.rolling_decel * dt, 0.0) / speed
-                self.ball[:2] = pos + vel * dt
-                self.ball[2:] = vel
-            return
         # Robots that moved into the ball push it out in front of them.
         d = np.hypot(robots[:, 0] - pos[0], robots[:, 1] - pos[1])
         for j in np.flatnonzero(d < reach):
@@ -240,6 +297,14 @@ class World:
         else:
             vel[:] = 0.0  # trapped: too many bounces in one step
         self.ball[:2], self.ball[2:] = pos, vel
+
+    def _free_roll(self, reach: float) -> bool:
+        if self._native is not None:
+            pose, _, active, _, ball = self._addresses()
+            boxes, m = self._ball_boxes
+            return bool(self._native.dds_rolls_freely(ball, self.dt, boxes, m, pose, active, self.n, reach))
+        robots = self.pose[self.active, :2]
+        return self._rolls_freely(self.ball[:2], self.ball[2:], robots, reach)
 
     def _rolls_freely(self, pos, vel, robots, reach) -> bool:
         """Nothing within reach of the ball's path in this step (the common case: one quick test)."""

@@ -1,0 +1,148 @@
+"""The simulator's native kernel: the per-cycle sensor and contact work in C++ (`*.cpp` here).
+
+`library()` compiles the sources on first use with g++ (-O2 -std=c++17, standard library only) in
+a temporary folder with a time limit, caches the shared library by the hash of the sources and
+flags, and loads it with ctypes. The numpy code in sim/sensors.py and sim/contact.py stays the
+reference; `DD_SIM_NATIVE=0` selects it (tests/sim/test_native.py compares the two).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import os
+import shutil
+import subprocess
+import tempfile
+from functools import cache
+from pathlib import Path
+
+SOURCES = ("sensors.cpp", "contact.cpp", "world.cpp")
+COMPILER = os.environ.get("DD_CXX", "g++")
+# No fused multiply-add and no fast-math: the kernel rounds as the numpy reference does, step by step.
+FLAGS = ("-O2", "-std=c++17", "-fPIC", "-shared", "-ffp-contract=off", "-Wall", "-Wextra", "-Werror")
+TIME_LIMIT = 120.0  # seconds for one g++ run
+_HERE = Path(__file__).resolve().parent
+
+
+class NativeBuildError(RuntimeError):
+    """The kernel could not be compiled (no g++, a compile error or the time limit)."""
+
+
+def enabled() -> bool:
+    """Whether the simulator uses the kernel (the default) or the numpy reference (DD_SIM_NATIVE=0)."""
+    return os.environ.get("DD_SIM_NATIVE", "1").strip().lower() not in ("0", "false", "no", "off")
+
+
+def cache_dir() -> Path:
+    """DD_SIM_NATIVE_CACHE, else $XDG_CACHE_HOME/dd-designer/sim-native (~/.cache by default)."""
+    explicit = os.environ.get("DD_SIM_NATIVE_CACHE")
+    if explicit:
+        return Path(explicit)
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base) / "dd-designer" / "sim-native"
+
+
+def _digest() -> str:
+    h = hashlib.sha256(" ".join([COMPILER, *FLAGS]).encode())
+    for name in SOURCES:
+        h.update(name.encode() + b"\0" + (_HERE / name).read_bytes() + b"\0")
+    return h.hexdigest()[:24]
+
+
+def build() -> Path:
+    """The shared library, compiled now unless the cache has it."""
+    final = cache_dir() / _digest() / "libddsim.so"
+    if final.exists():
+        return final
+    with tempfile.TemporaryDirectory(prefix="dd-sim-native-") as tmp:
+        folder = Path(tmp)
+        for name in SOURCES:
+            shutil.copy(_HERE / name, folder / name)
+        args = [COMPILER, *FLAGS, *SOURCES, "-o", "libddsim.so"]
+        try:
+            proc = subprocess.run(
+                args, cwd=folder, capture_output=True, text=True, timeout=TIME_LIMIT, check=False
+            )
+        except FileNotFoundError as exc:
+            raise NativeBuildError(
+                f"the simulator's native kernel needs a C++ compiler: {COMPILER!r} not found "
+                "(install g++, set DD_CXX, or run the numpy reference with DD_SIM_NATIVE=0)"
+            ) from exc
+        except subprocess.TimeoutExpired as exc:
+            raise NativeBuildError(f"{COMPILER} took longer than {TIME_LIMIT:.0f} s on sim/native") from exc
+        if proc.returncode != 0:
+            raise NativeBuildError(f"{' '.join(args)} failed:\n{proc.stdout}{proc.stderr}"[:20000])
+        final.parent.mkdir(parents=True, exist_ok=True)
+        part = final.with_suffix(f".so.{os.getpid()}.part")
+        shutil.copy2(folder / "libddsim.so", part)
+        part.replace(final)  # atomic: concurrent builds of the same sources agree
+    return final
+
+
+_P = ctypes.c_void_p
+_D = ctypes.c_double
+_I = ctypes.c_int32
+
+
+class SensorConfig(ctypes.Structure):
+    """Mirror of `SensorConfig` in sensors.cpp (the pointers are numpy buffers kept alive by the owner)."""
+
+    _fields_ = [
+        *((name, _I) for name in ("n", "beams", "n_ir", "n_segments", "n_posts", "all_round")),
+        *(
+            (name, _P)
+            for name in (
+                "pose",
+                "active",
+                "ball",
+                "beam_cos",
+                "beam_sin",
+                "ir_mounts",
+                "ir_cos",
+                "ir_sin",
+                "segments",
+                "normals",
+                "posts",
+                "goals",
+            )
+        ),
+        *(
+            (name, _D)
+            for name in (
+                "laser_mount_x",
+                "laser_mount_y",
+                "laser_mount_phi",
+                "laser_half",
+                "laser_max",
+                "laser_noise",
+                "ir_min",
+                "ir_max",
+                "ir_noise",
+                "radius",
+                "ball_radius",
+                "fov",
+                "max_dist",
+                "angle_noise",
+                "dist_noise",
+                "dropout",
+            )
+        ),
+        *((name, _P) for name in ("odo_start", "odo_cos", "odo_sin", "odo_error", "odo_last", "odo_scale")),
+        *((name, _D) for name in ("position_walk", "heading_walk", "heading_per_metre")),
+    ]
+
+
+@cache
+def library() -> ctypes.CDLL:
+    """The loaded kernel with the argument types of its functions set."""
+    lib = ctypes.CDLL(str(build()))
+    lib.dds_read.argtypes = [ctypes.POINTER(SensorConfig), _P, _P, _P, _P]
+    lib.dds_read.restype = None
+    lib.dds_separate.argtypes = [_P, _P, _I, _D, _D, _I, _P, _P, _P, _P, _P, _I, _P, _P]
+    lib.dds_separate.restype = ctypes.c_int
+    lib.dds_drive.argtypes = [_P, _P, _P, _P, _I, _P, _D]
+    lib.dds_drive.restype = None
+    lib.dds_rolls_freely.argtypes = [_P, _D, _P, _I, _P, _P, _I, _D]
+    lib.dds_rolls_freely.restype = ctypes.c_int
+    return lib
