@@ -151,7 +151,8 @@ class PythonPrinter:
             return f"({a} {({'add': '+', 'sub': '-', 'mul': '*'})[op]} {b})"
         if op == "div":
             # Python raises on x / 0.0 where IEEE gives inf or NaN.
-            if isinstance(e.right, ir.Const) and e.right.value != 0:
+            right = e.right.operand if isinstance(e.right, ir.Convert) else e.right
+            if isinstance(right, ir.Const) and right.value != 0:
                 return f"({a} / {b})"
             if _simple(e.right):
                 return f"({a} / {b} if {b} else _fdiv0({a}, {b}))"

@@ -521,7 +521,7 @@ class Controller:
         # --- ball_bearing (sensor_filter)
         # The ball bearing against the normal of the goal line (the robot's left); 0 when the ball is unseen.
         # line 1
-        theta = (_x_wrap_angle(((_fdiv(3.141592653589793, 2.0) - ball_angle) - phi)) if ball_seen else 0.0)
+        theta = (_x_wrap_angle((((3.141592653589793 / 2.0) - ball_angle) - phi)) if ball_seen else 0.0)
 
         # --- odometry_home (sensor_filter)
         # Where the start pose lies, from odometry (the keeper starts at home).
