@@ -94,6 +94,7 @@ class CppController:
         self._sensors = (_D * max(1, self._N_SENSOR_VALUES))()
         self._mates = (_D * max(1, len(self.PUBLIC) * self.TEAM_SIZE))()
         self._counts = (ctypes.c_int * max(1, len(self.PUBLIC)))()
+        self._public = (_D * max(1, len(self.PUBLIC)))()
         self._get_sensors()
         for name, value in (params or {}).items():
             self.set_param(name, value)
@@ -180,8 +181,7 @@ class CppController:
         self._lib.ddc_set_param(self._h, i, float(value))
 
     def public(self) -> dict:
-        n = len(self.PUBLIC)
-        buf = (_D * max(1, n))()
+        n, buf = len(self.PUBLIC), self._public
         self._lib.ddc_public_values(self._h, buf, n)
         return {name: _unflat([buf[i]], (), self._PUBLIC_TYPES[i]) for i, name in enumerate(self.PUBLIC)}
 

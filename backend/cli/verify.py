@@ -41,6 +41,9 @@ def run(args) -> int:
     except CompileError as exc:
         print(f"error: the C++ program does not compile:\n{exc}", file=sys.stderr)
         return 1
+    except ValueError as exc:  # e.g. an inline platform without wrappers for its functions
+        print(f"error: cannot generate the model: {exc}", file=sys.stderr)
+        return 1
     if args.json:
         print(json.dumps(report.to_json(), indent=2))
     else:

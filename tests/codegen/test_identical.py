@@ -128,7 +128,7 @@ def test_random_models_identical(docs):
     """25 random models in all, 5 per example so that their C++ compiles run in parallel."""
     programs = []
     for doc in docs:
-        result = check_document(doc)
+        result = check_document(yaml.safe_load(yaml.safe_dump(doc)))  # through the document text
         assert result.ok, [str(d) for d in result.diagnostics if d.severity == "error"]
         programs.append(result.program)
     with ThreadPoolExecutor(max_workers=4) as pool:
