@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import asyncio
 import json
+import re
 import secrets
 import threading
 import time
@@ -27,8 +28,20 @@ QUEUE_FRAMES = 64  # per client: about 1.3 s of a 50 Hz stream
 MAX_BATCH = 50  # frames per outgoing message
 
 
+MAX_RUNS = 100  # live runs at once: pushing one takes only a signed-in user
+RUN_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]{0,99}$")
+
+
 class RunConflict(Exception):
     """A run of that name already has a live source."""
+
+
+class RunRefused(Exception):
+    """A source may not push this run: (HTTP-like status, reason)."""
+
+    def __init__(self, status: int, reason: str):
+        super().__init__(reason)
+        self.status, self.reason = status, reason
 
 
 class Subscriber:
@@ -124,11 +137,36 @@ class RunHub:
     def open(self, name: str, *, source: str, model_id: int | None = None, with_key: bool = False) -> Run:
         """A new run waiting for its source; RunConflict if one of that name is live."""
         with self._lock:
-            old = self._runs.get(name)
-            if old is not None and not old.ended:
-                raise RunConflict(name)
-            key = secrets.token_urlsafe(24) if with_key else None
-            run = self._runs[name] = Run(name, source=source, model_id=model_id, key=key)
+            return self._open(name, source, model_id, with_key)
+
+    def _open(self, name: str, source: str, model_id: int | None, with_key: bool) -> Run:
+        old = self._runs.get(name)
+        if old is not None and not old.ended:
+            raise RunConflict(name)
+        if not RUN_NAME.match(name):
+            raise RunRefused(422, "a run name is 1 to 100 letters, digits, '_', '.' or '-'")
+        if len(self._runs) >= MAX_RUNS:
+            raise RunRefused(429, f"{MAX_RUNS} runs are live already")
+        key = secrets.token_urlsafe(24) if with_key else None
+        run = self._runs[name] = Run(name, source=source, model_id=model_id, key=key)
+        return run
+
+    def attach(self, name: str, *, key: str | None, signed_in: bool) -> Run:
+        """The run a source connecting to /ws/ingest/NAME pushes, marked attached: a job's run
+        if the key is its key, else a new run for a signed-in user. RunConflict if NAME has a
+        source already, RunRefused otherwise."""
+        with self._lock:
+            run = self._runs.get(name)
+            if run is not None and not run.ended and run.key is not None:
+                if not secrets.compare_digest(key or "", run.key):
+                    raise RunRefused(403, f"run {name} belongs to a job; its key is wrong")
+                if run.attached:
+                    raise RunConflict(name)
+            else:
+                if not signed_in:
+                    raise RunRefused(401, "sign in or send an API token to push a run")
+                run = self._open(name, "ingest", None, False)
+            run.attached = True
             return run
 
     def get(self, name: str) -> Run | None:

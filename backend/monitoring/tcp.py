@@ -19,7 +19,7 @@ import time
 
 import numpy as np
 
-from backend.monitoring.hub import Run, RunConflict, RunHub
+from backend.monitoring.hub import Run, RunConflict, RunHub, RunRefused
 
 logger = logging.getLogger(__name__)
 
@@ -29,6 +29,7 @@ MAX_VALUES = 1_000_000
 
 
 def _open_run(hub: RunHub, host: str, port: int) -> Run:
+    host = host.replace(":", "_")  # an IPv6 address, in a run name
     for name in (f"robot-{host}", f"robot-{host}-{port}"):
         try:
             return hub.open(name, source="tcp")
@@ -51,7 +52,11 @@ async def _serve_robot(hub: RunHub, reader: asyncio.StreamReader, writer: asynci
                 return
             values = np.frombuffer(await reader.readexactly(8 * n), dtype="<f8")
             if run is None:
-                run = _open_run(hub, host, port)
+                try:
+                    run = _open_run(hub, host, port)
+                except (RunConflict, RunRefused) as exc:
+                    logger.warning("robot %s:%s refused: %s", host, port, exc)
+                    return
                 run.attached = True
                 run.describe({"source": "tcp", "robots": [{"name": run.name, "width": n}]})
             elif n != run.widths[0]:

@@ -210,6 +210,13 @@ def test_connections_without_rights_are_closed_with_a_reason(server, token):
     with connect(f"{server.ws}/ws/ingest/anon") as ws, pytest.raises(ConnectionClosed) as closed:
         ws.recv(timeout=10)
     assert closed.value.rcvd.code == 4401
+    badly_named = f"{server.ws}/ws/ingest/bad%20name"
+    with (
+        connect(badly_named, additional_headers=bearer(token)) as ws,
+        pytest.raises(ConnectionClosed) as closed,
+    ):
+        ws.recv(timeout=10)
+    assert closed.value.rcvd.code == 4422
     url = f"{server.ws}/ws/runs/nothing"
     with connect(url, additional_headers=bearer(token)) as ws, pytest.raises(ConnectionClosed) as closed:
         ws.recv(timeout=10)

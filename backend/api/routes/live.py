@@ -31,7 +31,7 @@ from backend.crud.revisions import head_of
 from backend.drafts import Draft
 from backend.jobs.service import TERMINAL, snapshot
 from backend.monitoring.frames import FrameError, parse_frames, robot_widths
-from backend.monitoring.hub import MAX_BATCH, RunConflict
+from backend.monitoring.hub import MAX_BATCH, RunConflict, RunRefused
 
 router = APIRouter()
 
@@ -154,22 +154,13 @@ async def ingest(websocket: WebSocket, name: str) -> None:
     key = websocket.query_params.get("key")
 
     def attach(session):
-        run = hub.get(name)
-        if run is not None and run.key is not None:
-            if key != run.key:
-                raise Refused(403, f"run {name} belongs to a job; its key is wrong")
-        else:
-            if user_of(websocket, session) is None:
-                raise Refused(401, "sign in or send an API token to push a run")
-        if run is not None and run.key is not None and not run.attached and not run.ended:
-            run.attached = True
-            return run
+        signed_in = user_of(websocket, session) is not None
         try:
-            run = hub.open(name, source="ingest")
+            return hub.attach(name, key=key, signed_in=signed_in)
         except RunConflict:
             raise Refused(409, f"run {name} already has a source") from None
-        run.attached = True
-        return run
+        except RunRefused as exc:
+            raise Refused(exc.status, exc.reason) from None
 
     ok, run = await open_connection(websocket, attach)
     if not ok:
