@@ -40,7 +40,7 @@ def test_files_headers_and_traceability():
     expected = {"goalkeeper.hpp", "goalkeeper.cpp", "goalkeeper_capi.cpp", "ddrt.hpp", "platform.hpp"}
     expected |= {"platform_sim.cpp", "main.cpp", "CMakeLists.txt", "platform_ext.hpp"}
     assert set(files) == expected
-    for name in ("goalkeeper.hpp", "goalkeeper.cpp", "main.cpp"):
+    for name in files:
         head = "\n".join(files[name].splitlines()[:6])
         assert prog.revision in head and __version__ in head and "goalkeeper" in head
     assert "// --- keep_goal (elementary_target)" in files["goalkeeper.cpp"]

@@ -74,9 +74,10 @@ def test_keyword_names_are_mangled():
 
 def test_header_names_model_revision_and_version_and_points_to_lines():
     prog = goalkeeper()
+    for f in render(prog):
+        head = "\n".join(f.content.splitlines()[:6])
+        assert "goalkeeper" in head and prog.revision in head and __version__ in head, f.path
     text = render(prog)[0].content
-    head = "\n".join(text.splitlines()[:6])
-    assert "goalkeeper" in head and prog.revision in head and __version__ in head
     assert "# --- goal_line (sensor_filter)" in text and "# line 2" in text
 
 

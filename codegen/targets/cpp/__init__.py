@@ -219,7 +219,10 @@ def model_files(program: ir.Program) -> list[GeneratedFile]:
         path = program.platform.implementation_path("cpp")
         if path is None or not path.is_file():
             raise ValueError(f"platform {program.platform.name!r} has no C++ implementation of its functions")
-        files.append(GeneratedFile("platform_ext.hpp", path.read_text()))
+        copied = "".join(
+            f"// {line}\n" for line in [*header, f"copied from the platform {program.platform.name}"]
+        )
+        files.append(GeneratedFile("platform_ext.hpp", copied + path.read_text()))
     return files
 
 

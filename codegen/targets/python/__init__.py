@@ -248,7 +248,10 @@ def render(program: ir.Program) -> list[GeneratedFile]:
             raise ValueError(
                 f"platform {program.platform.name!r} has no Python implementation of its functions"
             )
-        files.append(GeneratedFile("platform_ext.py", path.read_text()))
+        lines = [*header_lines(program), f"copied from the platform {program.platform.name}"]
+        files.append(
+            GeneratedFile("platform_ext.py", "".join(f"# {line}\n" for line in lines) + path.read_text())
+        )
     return files
 
 
