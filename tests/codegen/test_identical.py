@@ -160,3 +160,28 @@ def test_int_parameter_beyond_32_bits_saturates_in_both():
     assert python.params["N"] == 2**31 - 1
     report = verify(result.program, cycles=50, seed=2)
     assert report.ok, describe(report)
+
+
+def test_bool_and_int_mates_reductions_agree():
+    from tests.codegen.models import base, processor
+
+    doc = base()
+    doc["states"] += [
+        {"name": "sb", "class": "sensor_var", "type": "bool", "public": True},
+        {"name": "si", "class": "sensor_var", "type": "int", "public": True},
+    ]
+    filt = processor(doc, "filt")
+    filt["reads"] = ["ball_dist", "ball_seen", "robot_id"]
+    filt["writes"] = ["s", "sb", "si"]
+    filt["code"] = "s = ball_dist; sb = ball_seen; si = robot_id * 100000000;"
+    tgt = processor(doc, "tgt")
+    tgt["reads"] = ["s", "mates.sb", "mates.si"]
+    tgt["code"] = (
+        "int k = sum(mates.si) + min(mates.si) / 7 + max(mates.si) % 5 + count(mates.sb);\n"
+        "t = (any(mates.sb) ? 1.0 : 0.0) + (all(mates.sb) ? 2.0 : 0.0) + float(k) + float(mates.si[1])"
+        " + (mates.sb[2] ? 4.0 : 0.0);"
+    )
+    result = check_document(doc)
+    assert result.ok, [str(d) for d in result.diagnostics]
+    report = verify(result.program, cycles=500, seed=8)
+    assert report.ok, describe(report)
