@@ -185,3 +185,41 @@ def test_bool_and_int_mates_reductions_agree():
     assert result.ok, [str(d) for d in result.diagnostics]
     report = verify(result.program, cycles=500, seed=8)
     assert report.ok, describe(report)
+
+
+def test_multidimensional_int_and_bool_arrays_agree():
+    """2-D initialised arrays, bool and int arrays, whole-row copies, an integrated 2-D array."""
+    from tests.codegen.models import base, processor
+
+    doc = base()
+    doc["states"] += [
+        {"name": "m", "class": "sensor_var", "type": "float[2][3]", "init": [1, 2, 3, 4, 5, 6]},
+        {"name": "bb", "class": "sensor_var", "type": "bool[3]", "init": True},
+        {"name": "ii", "class": "sensor_var", "type": "int[2][2]", "init": [1, -2, 3, -2147483648]},
+    ]
+    filt = processor(doc, "filt")
+    filt["reads"] = ["ball_dist", "robot_id"]
+    filt["writes"] = ["s", "bb", "ii", "m"]
+    filt["code"] = "\n".join(
+        [
+            "s = ball_dist;",
+            "bb[robot_id % 4] = !bb[robot_id % 3];",
+            "ii[robot_id % 3][1] = ii[1][1] - 1;",
+            "int[2][2] cp = ii;",
+            "ii[0] = cp[1];",
+            "for (int i = 0; i < 2; i++) { for (int j = 0; j < 3; j++) {",
+            "  m[i][j]' = -m[i][j] + s * float(i - j) + float(ii[i][j % 2]);",
+            "} }",
+            "float[3] row = m[1];",
+            "m[0][0]' = row[2];",
+            "m[robot_id % 3][robot_id % 4]' = 1.0;",
+        ]
+    )
+    result = check_document(doc)
+    assert result.ok, [str(d) for d in result.diagnostics]
+    report = verify(result.program, cycles=300, seed=4)
+    assert report.ok, describe(report)
+    python = load_controller(result.program)()
+    python.step({"ball_dist": 1.0, "robot_id": 2})
+    assert python.get("ii") == [[3, -(2**31)], [3, -(2**31)]]  # ii[2][1] is outside: ignored; row 1 copied
+    assert python.get("bb") == [True, True, False]
