@@ -30,6 +30,7 @@ _SIGNATURES = {
     "ddc_slot_count": ([], ctypes.c_int),
     "ddc_slot_name": ([ctypes.c_int], ctypes.c_char_p),
     "ddc_slot_size": ([ctypes.c_int], ctypes.c_int),
+    "ddc_slot_offset": ([ctypes.c_int], ctypes.c_int),
     "ddc_get": ([ctypes.c_void_p, ctypes.c_int, _PD, ctypes.c_int], ctypes.c_int),
     "ddc_set": ([ctypes.c_void_p, ctypes.c_int, _PD, ctypes.c_int], ctypes.c_int),
     "ddc_trace": ([ctypes.c_void_p, _PD, ctypes.c_int], ctypes.c_int),

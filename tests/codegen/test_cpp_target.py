@@ -348,5 +348,11 @@ def test_c_abi_by_name_and_index():
         assert lib.ddc_set_sensor(h, lib.ddc_sensor_count(), values, 1) == -1  # not a sensor
         assert lib.ddc_get_state(h, b"ir", buf, 8) == 8 and list(buf) == [0.5] * 8
         assert lib.ddc_param(b"GAMMA") >= 0 and lib.ddc_get_param(h, lib.ddc_param(b"GAMMA")) == 0.1
+        # the state table is the trace layout: names, offsets and sizes
+        table = [
+            (lib.ddc_slot_name(i).decode(), lib.ddc_slot_offset(i), lib.ddc_slot_size(i))
+            for i in range(lib.ddc_slot_count())
+        ]
+        assert table == [(t.name, t.offset, t.type.size) for t in prog.trace_layout()]
     finally:
         lib.ddc_destroy(h)
