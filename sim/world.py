@@ -7,6 +7,7 @@ The drive, the robots' contacts and the ball's free-rolling test run in the nati
 (sim/native) unless `native=False` (or DD_SIM_NATIVE=0): the numpy code is the reference.
 """
 
+import ctypes
 import math
 from dataclasses import dataclass
 
@@ -106,9 +107,29 @@ class World:
             np.array([b.max_speed, b.max_turn, b.max_accel, b.max_turn_accel], dtype=np.float64),
         ]
         self._caps_args = [a.ctypes.data for a in keep[:5]] + [len(caps.a), keep[5].ctypes.data]
-        self._ball_boxes = keep[6].ctypes.data, len(self._static_lo)
         self._limits = keep[7].ctypes.data
         self._bound: tuple = ()
+        ph, balls = self.physics, self._ball_capsules
+        ball = [
+            f64(self.segments, dtype=np.float64),
+            f64(self.normals, dtype=np.float64),
+            f64(self.segment_restitution, dtype=np.float64),
+            f64(self.posts, dtype=np.float64).reshape(-1, 3),
+            keep[6],
+            *(f64(x, dtype=np.float64) for x in (balls.a, balls.e, balls.radius, balls.inv_length2)),
+            f64(balls.fallback, dtype=np.float64),
+            f64(np.concatenate([balls.lo, balls.hi]), dtype=np.float64),
+        ]
+        keep += ball
+        c = self._ball_config = native_kernel.BallConfig()
+        c.n, c.n_segments, c.n_posts, c.max_bounces = self.n, len(self.segments), len(ball[3]), ph.max_bounces
+        c.dt, c.robot_radius, c.ball_radius = self.dt, self.radius, ph.radius
+        c.rolling_decel, c.soft_restitution = ph.rolling_decel, ph.soft_restitution
+        names = ("segments", "normals", "restitution", "posts", "boxes", "a", "e", "radius")
+        for name, array in zip((*names, "inv_length2", "fallback", "caps_lo_hi"), ball, strict=True):
+            setattr(c, name, array.ctypes.data)
+        c.n_capsules = len(balls.a)
+        self._ball_config_ref = ctypes.byref(c)
 
     def _addresses(self) -> tuple:
         """Addresses of pose, speed, active, bumper, ball (taken again if the world replaced one)."""
@@ -230,6 +251,11 @@ class World:
         ph, dt = self.physics, self.dt
         rb = ph.radius
         reach = self.radius + rb
+        if self._native is not None:
+            pose, speed, active, _, ball = self._addresses()
+            touched = self._touched_address()
+            self._native.dds_move_ball(self._ball_config_ref, ball, pose, speed, active, touched)
+            return
         if self._free_roll(reach):
             # Plain floats: the same IEEE operations as the array expressions, without their overhead.
             x, y, vx, vy = self.ball.tolist()
@@ -298,11 +324,13 @@ class World:
             vel[:] = 0.0  # trapped: too many bounces in one step
         self.ball[:2], self.ball[2:] = pos, vel
 
+    def _touched_address(self) -> int:
+        t = self.touched
+        if t.dtype != np.bool_ or t.shape != (self.n,) or not t.flags.c_contiguous:
+            raise ValueError(f"world.touched must be a C-contiguous bool array ({self.n},)")
+        return t.ctypes.data
+
     def _free_roll(self, reach: float) -> bool:
-        if self._native is not None:
-            pose, _, active, _, ball = self._addresses()
-            boxes, m = self._ball_boxes
-            return bool(self._native.dds_rolls_freely(ball, self.dt, boxes, m, pose, active, self.n, reach))
         robots = self.pose[self.active, :2]
         return self._rolls_freely(self.ball[:2], self.ball[2:], robots, reach)
 

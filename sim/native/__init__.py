@@ -18,9 +18,14 @@ from functools import cache
 from pathlib import Path
 
 SOURCES = ("sensors.cpp", "contact.cpp", "world.cpp")
+HEADERS = ("contact.hpp",)
 COMPILER = os.environ.get("DD_CXX", "g++")
-# No fused multiply-add and no fast-math: the kernel rounds as the numpy reference does, step by step.
-FLAGS = ("-O2", "-std=c++17", "-fPIC", "-shared", "-ffp-contract=off", "-Wall", "-Wextra", "-Werror")
+# No fused multiply-add and no fast-math: the kernel rounds as the numpy reference does, step by
+# step. -fno-math-errno only lets sqrt be the instruction (no errno for a negative argument).
+FLAGS = (
+    "-O2", "-std=c++17", "-fPIC", "-shared", "-ffp-contract=off", "-fno-math-errno",
+    "-Wall", "-Wextra", "-Werror",
+)  # fmt: skip
 TIME_LIMIT = 120.0  # seconds for one g++ run
 _HERE = Path(__file__).resolve().parent
 
@@ -45,7 +50,7 @@ def cache_dir() -> Path:
 
 def _digest() -> str:
     h = hashlib.sha256(" ".join([COMPILER, *FLAGS]).encode())
-    for name in SOURCES:
+    for name in (*SOURCES, *HEADERS):
         h.update(name.encode() + b"\0" + (_HERE / name).read_bytes() + b"\0")
     return h.hexdigest()[:24]
 
@@ -57,7 +62,7 @@ def build() -> Path:
         return final
     with tempfile.TemporaryDirectory(prefix="dd-sim-native-") as tmp:
         folder = Path(tmp)
-        for name in SOURCES:
+        for name in (*SOURCES, *HEADERS):
             shutil.copy(_HERE / name, folder / name)
         args = [COMPILER, *FLAGS, *SOURCES, "-o", "libddsim.so"]
         try:
@@ -85,52 +90,33 @@ _D = ctypes.c_double
 _I = ctypes.c_int32
 
 
+def _fields(*groups: tuple[type, str]) -> list[tuple[str, type]]:
+    """ctypes fields from (type, "name name ...") groups, in the order of the C struct."""
+    return [(name, kind) for kind, names in groups for name in names.split()]
+
+
 class SensorConfig(ctypes.Structure):
     """Mirror of `SensorConfig` in sensors.cpp (the pointers are numpy buffers kept alive by the owner)."""
 
-    _fields_ = [
-        *((name, _I) for name in ("n", "beams", "n_ir", "n_segments", "n_posts", "all_round")),
-        *(
-            (name, _P)
-            for name in (
-                "pose",
-                "active",
-                "ball",
-                "beam_cos",
-                "beam_sin",
-                "ir_mounts",
-                "ir_cos",
-                "ir_sin",
-                "segments",
-                "normals",
-                "posts",
-                "goals",
-            )
-        ),
-        *(
-            (name, _D)
-            for name in (
-                "laser_mount_x",
-                "laser_mount_y",
-                "laser_mount_phi",
-                "laser_half",
-                "laser_max",
-                "laser_noise",
-                "ir_min",
-                "ir_max",
-                "ir_noise",
-                "radius",
-                "ball_radius",
-                "fov",
-                "max_dist",
-                "angle_noise",
-                "dist_noise",
-                "dropout",
-            )
-        ),
-        *((name, _P) for name in ("odo_start", "odo_cos", "odo_sin", "odo_error", "odo_last", "odo_scale")),
-        *((name, _D) for name in ("position_walk", "heading_walk", "heading_per_metre")),
-    ]
+    _fields_ = _fields(
+        (_I, "n beams n_ir n_segments n_posts all_round"),
+        (_P, "pose active ball beam_cos beam_sin ir_mounts ir_cos ir_sin segments normals posts goals"),
+        (_D, "laser_mount_x laser_mount_y laser_mount_phi laser_half laser_max laser_noise"),
+        (_D, "ir_min ir_max ir_noise radius ball_radius fov max_dist angle_noise dist_noise dropout"),
+        (_P, "odo_start odo_cos odo_sin odo_error odo_last odo_scale"),
+        (_D, "position_walk heading_walk heading_per_metre"),
+    )
+
+
+class BallConfig(ctypes.Structure):
+    """Mirror of `BallConfig` in world.cpp (the pointers are numpy buffers kept alive by the world)."""
+
+    _fields_ = _fields(
+        (_I, "n n_segments n_posts max_bounces"),
+        (_D, "dt robot_radius ball_radius rolling_decel soft_restitution"),
+        (_P, "segments normals restitution posts boxes a e radius inv_length2 fallback caps_lo_hi"),
+        (_I, "n_capsules"),
+    )
 
 
 @cache
@@ -145,4 +131,6 @@ def library() -> ctypes.CDLL:
     lib.dds_drive.restype = None
     lib.dds_rolls_freely.argtypes = [_P, _D, _P, _I, _P, _P, _I, _D]
     lib.dds_rolls_freely.restype = ctypes.c_int
+    lib.dds_move_ball.argtypes = [ctypes.POINTER(BallConfig), _P, _P, _P, _P, _P]
+    lib.dds_move_ball.restype = None
     return lib

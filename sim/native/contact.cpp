@@ -1,25 +1,13 @@
 // Robots pushed out of walls, posts (capsules) and each other: the loop of
 // World._separate_robots with StaticCapsules.push_out and separate_pairs (sim/contact.py),
 // the same steps in the same order, for all active robots in one call.
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
-namespace {
+#include "contact.hpp"
 
-constexpr double kSlop = 1e-7;  // m: pushed-apart bodies end this far beyond touching (contact.py)
-
-struct Capsules {
-    const double *a, *e, *radius, *inv_length2, *fallback, *lo, *hi;
-    int m;
-
-    bool near(double x, double y) const {
-        for (int k = 0; k < m; ++k)
-            if (x >= lo[2 * k] && y >= lo[2 * k + 1] && x <= hi[2 * k] && y <= hi[2 * k + 1]) return true;
-        return false;
-    }
-};
+namespace dds {
 
 // push_out over the points `rows` of p (x, y pairs); returns how (0, 1, 2) and sets touching.
 int push_out(const Capsules& c, std::vector<double>& p, const std::vector<int>& rows, double radius,
@@ -73,6 +61,13 @@ int push_out(const Capsules& c, std::vector<double>& p, const std::vector<int>& 
     }
     return settled ? 1 : 2;
 }
+
+}  // namespace dds
+
+namespace {
+
+using dds::Capsules;
+constexpr double kSlop = dds::kSlop;
 
 // separate_pairs: returns whether anything moved; touching and pinned (becomes held) per circle.
 bool separate_pairs(std::vector<double>& p, int n, double radius, double touch,
@@ -153,7 +148,7 @@ int dds_separate(double* pose, const uint8_t* active, int32_t n, double radius, 
         ++passes;
         int how = 0;
         if (!rows.empty()) {
-            how = push_out(caps, p, rows, radius, touch, near_static);
+            how = dds::push_out(caps, p, rows, radius, touch, near_static);
             for (size_t r = 0; r < rows.size(); ++r) {
                 touching[rows[r]] |= near_static[r];
                 pinned[rows[r]] |= near_static[r];

@@ -10,7 +10,16 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
 
-inline double wrap(double a) { return a - kTwoPi * std::nearbyint(a * (1.0 / kTwoPi)); }
+// Round to the nearest integer, ties to even, as np.rint does (|x| < 2^51; a library call otherwise).
+inline double rint(double x) {
+    constexpr double kShift = 6755399441055744.0;  // 1.5 * 2^52: the sum's rounding does it
+    if (!(std::fabs(x) < 2251799813685248.0)) return std::nearbyint(x);
+    return (x + kShift) - kShift;  // not folded: no -ffast-math
+}
+inline double wrap(double a) { return a - kTwoPi * rint(a * (1.0 / kTwoPi)); }
+// Plain comparisons (no NaN reaches these): std::fmin/fmax are library calls at -O2.
+inline double min(double a, double b) { return b < a ? b : a; }
+inline double max(double a, double b) { return b > a ? b : a; }
 
 struct Circle {
     double x, y, r;
@@ -75,7 +84,7 @@ void dds_read(const SensorConfig* c, const double* noise, const double* uniform,
     const double half = c->laser_half;
     const double per_radian = (beams - 1) / (2.0 * half);
     const double eps = 1e-9;  // in beams: a beam through a shared corner belongs to both segments
-    std::vector<double> wcos(beams), wsin(beams);
+    std::vector<double> wcos(beams), wsin(beams), line_dot(beams);
 
     for (int i = 0; i < n; ++i) {
         const double x = c->pose[3 * i], y = c->pose[3 * i + 1], phi = c->pose[3 * i + 2];
@@ -94,22 +103,20 @@ void dds_read(const SensorConfig* c, const double* noise, const double* uniform,
         for (int b = 0; b < beams; ++b) {
             wcos[b] = cp * c->beam_cos[b] - sp * c->beam_sin[b];
             wsin[b] = sp * c->beam_cos[b] + cp * c->beam_sin[b];
-            laser[b] = c->laser_max;
+            line_dot[b] = 0.0;
         }
-        auto visit = [&](double lo, double hi, auto&& distance) {
-            const double f = std::ceil(std::fmax((lo + half) * per_radian - eps, 0.0));
-            const double l = std::floor(std::fmin((hi + half) * per_radian + eps, beams - 1.0));
-            if (!(l >= f)) return;  // also NaN
-            for (int b = static_cast<int>(f); b <= static_cast<int>(l); ++b) {
-                const double t = distance(b);
-                if (t >= 0.0 && t < laser[b]) laser[b] = t;
-            }
+        // The beams [first, last] inside the angle [lo, hi] from the fan centre; false if none.
+        auto beam_range = [&](double lo, double hi, int& first, int& last) {
+            const double f = std::ceil(max((lo + half) * per_radian - eps, 0.0));
+            const double l = std::floor(min((hi + half) * per_radian + eps, beams - 1.0));
+            first = static_cast<int>(f), last = static_cast<int>(l);
+            return l >= f;
         };
         for (int k = 0; k < ns; ++k) {
             const double* s = c->segments + 4 * k;
             const double ax = s[0] - ox, ay = s[1] - oy, bx = s[2] - ox, by = s[3] - oy;
             const double ea = wrap(std::atan2(ay, ax) - centre), eb = wrap(std::atan2(by, bx) - centre);
-            double lo = std::fmin(ea, eb), hi = std::fmax(ea, eb);
+            double lo = min(ea, eb), hi = max(ea, eb);
             // Seen across the back (+-pi): only one of [hi, pi] and [-pi, lo] can reach the fan.
             if (hi - lo > kPi) {
                 if (hi <= half) {
@@ -123,19 +130,28 @@ void dds_read(const SensorConfig* c, const double* noise, const double* uniform,
             const double h = ax * c->normals[2 * k] + ay * c->normals[2 * k + 1];
             if (std::fabs(h) < 1e-12) continue;  // seen edge-on
             const double qx = c->normals[2 * k] / h, qy = c->normals[2 * k + 1] / h;
-            visit(lo, hi, [&](int b) { return 1.0 / (qx * wcos[b] + qy * wsin[b]); });
+            // Along a beam the line is at t = 1 / (d . q); the nearest line has the largest
+            // positive d . q, and 1/x is monotonic in rounding too, so one division per beam
+            // at the end gives exactly the minimum of the reference's t = 1 / dot.
+            int first, last;
+            if (!beam_range(lo, hi, first, last)) continue;
+            for (int b = first; b <= last; ++b) line_dot[b] = max(line_dot[b], qx * wcos[b] + qy * wsin[b]);
         }
+        for (int b = 0; b < beams; ++b) laser[b] = min(c->laser_max, 1.0 / line_dot[b]);  // 1/0: no line
         for (int k = 0; k < nc; ++k) {
             const double wx = circles[k].x - ox, wy = circles[k].y - oy, r = circles[k].r;
             const double d2 = wx * wx + wy * wy;
             const double cc = d2 - r * r;
             if (!(cc > 0.0)) continue;  // an origin inside: its own body
-            const double spread = std::asin(std::fmin(r / std::sqrt(d2), 1.0));
+            const double spread = std::asin(min(r / std::sqrt(d2), 1.0));
             const double middle = wrap(std::atan2(wy, wx) - centre);
-            visit(middle - spread, middle + spread, [&](int b) {
+            int first, last;
+            if (!beam_range(middle - spread, middle + spread, first, last)) continue;
+            for (int b = first; b <= last; ++b) {
                 const double dot = wx * wcos[b] + wy * wsin[b];
-                return dot - std::sqrt(std::fmax(dot * dot - cc, 0.0));
-            });
+                const double t = dot - std::sqrt(max(dot * dot - cc, 0.0));
+                if (t >= 0.0 && t < laser[b]) laser[b] = t;
+            }
         }
         // ----- infrared: every ray against every obstacle (few rays)
         for (int m = 0; m < nir; ++m) {
@@ -168,15 +184,15 @@ void dds_read(const SensorConfig* c, const double* noise, const double* uniform,
             for (int b = 0; b < beams; ++b) {
                 double v = laser[b];
                 if (v < c->laser_max) v = v + c->laser_noise * row[b];
-                laser[b] = std::fmin(std::fmax(v, 0.0), c->laser_max);
+                laser[b] = min(max(v, 0.0), c->laser_max);
             }
             for (int m = 0; m < nir; ++m) {
                 double v = ir[m];
                 if (v < c->ir_max) v = v + c->ir_noise * row[beams + m];
-                ir[m] = std::fmin(v, c->ir_max);
+                ir[m] = min(v, c->ir_max);
             }
         }
-        for (int m = 0; m < nir; ++m) ir[m] = std::fmax(ir[m], c->ir_min);
+        for (int m = 0; m < nir; ++m) ir[m] = max(ir[m], c->ir_min);
     }
 
     // ----- vision: ball, opponent goal, own goal, nearest other robot in view
@@ -198,11 +214,11 @@ void dds_read(const SensorConfig* c, const double* noise, const double* uniform,
                               c->pose[3 * target_of + 1] - y};
         // The ball is hidden when its line of sight passes through another robot's body.
         bool hidden = false;
-        const double length2 = std::fmax(tx[0] * tx[0] + ty[0] * ty[0], 1e-12);
+        const double length2 = max(tx[0] * tx[0] + ty[0] * ty[0], 1e-12);
         for (int j = 0; j < n && !hidden; ++j) {
             if (j == i || !c->active[j]) continue;
             const double dx = c->pose[3 * j] - x, dy = c->pose[3 * j + 1] - y;
-            const double s = std::fmin(std::fmax((dx * tx[0] + dy * ty[0]) / length2, 0.0), 1.0);
+            const double s = min(max((dx * tx[0] + dy * ty[0]) / length2, 0.0), 1.0);
             hidden = std::hypot(dx - s * tx[0], dy - s * ty[0]) < c->radius;
         }
         for (int k = 0; k < 4; ++k) {

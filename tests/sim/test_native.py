@@ -122,23 +122,41 @@ def test_contacts_match_the_numpy_reference(field, platform, seed):
     assert worlds[0].bumper[worlds[0].active].any()  # there was contact to resolve
 
 
-def test_a_match_of_scripted_motion_gives_the_same_world_either_way(field, platform):
-    # Drive, contacts, kicks and the ball's free-rolling test over 30 s of play.
-    worlds = pair(field, platform, 0)
-    n = worlds[0].n
+def test_steps_of_scripted_play_give_the_same_world_either_way(field, platform):
+    # Drive, contacts, kicks, robots pushing the ball and its bounces over 40 s of play. Each step
+    # starts both worlds from the reference's state: over many steps, last-bit differences
+    # (libm's hypot against Python's) grow as in any chaotic system, and would hide the step.
+    reference, fast = pair(field, platform, 0)
+    rng = np.random.default_rng(1)
+    n = reference.n
     phase = np.arange(n) * 0.7
     command = np.zeros((n, 3))
-    for k in range(1500):
+    seen = {"touched": 0, "bumper": 0, "bounced": 0}
+    for k in range(2000):
         t = k * 0.02
         command[:, 0] = 1.5 * np.cos(0.3 * t + phase)
         command[:, 1] = 2.0 * np.sin(0.5 * t + phase)
         command[:, 2] = (k + np.arange(n)) % 50 < 2
-        for w in worlds:
+        if k % 20 == 0:  # the ball shot at a robot, a post or a wall, from close by
+            targets = [*reference.pose[:, :2], *reference.posts[:, :2], [rng.uniform(-4, 4), 2.5]]
+            target = np.asarray(targets[k // 20 % len(targets)])
+            heading = rng.uniform(-np.pi, np.pi)
+            start = target - 0.7 * np.array([np.cos(heading), np.sin(heading)])
+            reference.place_ball(start, 5.0 * np.array([np.cos(heading), np.sin(heading)]))
+        for name in ("pose", "speed", "ball", "kick_held"):
+            getattr(fast, name)[:] = getattr(reference, name)
+        free = reference._free_roll(reference.radius + reference.physics.radius)
+        for w in (reference, fast):
             w.step(command)
-        np.testing.assert_allclose(worlds[1].pose, worlds[0].pose, rtol=0, atol=1e-9)
-        np.testing.assert_allclose(worlds[1].ball, worlds[0].ball, rtol=0, atol=1e-9)
-        assert np.array_equal(worlds[1].bumper, worlds[0].bumper)
-        assert np.array_equal(worlds[1].touched, worlds[0].touched)
+        np.testing.assert_allclose(fast.pose, reference.pose, rtol=0, atol=TOLERANCE)
+        np.testing.assert_allclose(fast.speed, reference.speed, rtol=0, atol=TOLERANCE)
+        np.testing.assert_allclose(fast.ball, reference.ball, rtol=0, atol=TOLERANCE)
+        assert np.array_equal(fast.bumper, reference.bumper)
+        assert np.array_equal(fast.touched, reference.touched)
+        seen["touched"] += reference.touched.any()
+        seen["bumper"] += reference.bumper.any()
+        seen["bounced"] += not free
+    assert min(seen.values()) > 20, seen  # every path of the step was taken
 
 
 def test_a_missing_compiler_is_a_clear_error(monkeypatch, tmp_path):
