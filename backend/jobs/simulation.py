@@ -14,6 +14,8 @@ import time
 from pathlib import Path
 from typing import Any
 
+from websockets.exceptions import WebSocketException
+
 from backend.jobs.spec import NOT_AVAILABLE, JobFailed, JobFile, JobOutcome, JobSpec, Progress
 
 # Frames per monitoring message while a job runs faster than real time.
@@ -123,9 +125,17 @@ def simulate(spec: JobSpec, progress: Progress) -> JobOutcome:
         if spec.monitor:
             from backend.monitoring.source import MonitorSource
 
-            source = MonitorSource(spec.monitor["url"], key=spec.monitor.get("key"))
+            url = spec.monitor["url"]
+            try:
+                source = MonitorSource(url, key=spec.monitor.get("key"))
+            except (OSError, TimeoutError, WebSocketException) as exc:
+                raise JobFailed(
+                    f"cannot stream the run to {url} ({exc}); set DD_PUBLIC_URL, or stream: false"
+                ) from None
         try:
             result = run_engine(engine, progress, source, float(spec.params.get("speed") or 0.0))
+        except (OSError, WebSocketException) as exc:
+            raise JobFailed(f"the monitoring stream broke off ({exc})") from None
         finally:
             if source is not None:
                 source.close()
