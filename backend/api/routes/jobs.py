@@ -7,6 +7,7 @@ progress is in `GET /api/jobs/{id}` and streamed on `/ws/jobs/{id}`.
 
 from __future__ import annotations
 
+import asyncio
 import io
 import os
 import zipfile
@@ -26,6 +27,7 @@ from backend.crud.revisions import get_revision, head_of
 from backend.jobs.service import JobService
 from backend.jobs.wire import PARAMS, ArtifactPublic, JobCreate, JobPublic
 from backend.models import Artifact, Job, User
+from backend.monitoring import tcp
 from backend.monitoring.hub import RunHub
 from backend.schemas import Message
 
@@ -53,10 +55,6 @@ def _service(app: FastAPI) -> JobService:
 
 @asynccontextmanager
 async def lifespan(app: FastAPI):
-    import asyncio
-
-    from backend.monitoring import tcp
-
     hub = get_hub(app)
     hub.loop = asyncio.get_running_loop()
     service = app.state.jobs = _service(app)
