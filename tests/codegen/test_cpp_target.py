@@ -21,7 +21,7 @@ from codegen.compile import build_library, build_program
 from codegen.cpp_controller import load_cpp_controller
 from codegen.targets import cpp, protocol
 from codegen.targets.python import load_controller
-from codegen.verify import Stimulus
+from codegen.verify import Stimulus, same
 from tests.codegen.models import base, processor
 
 REPO = Path(__file__).resolve().parents[2]
@@ -156,6 +156,8 @@ def test_robot_program_in_lock_step_with_monitoring():
             f"127.0.0.1:{sim.getsockname()[1]}",
             "--monitor",
             f"127.0.0.1:{mon.getsockname()[1]}",
+            "--param",
+            "K_U=1.25",
         ],
         stderr=subprocess.PIPE,
         text=True,
@@ -164,15 +166,14 @@ def test_robot_program_in_lock_step_with_monitoring():
         fake = FakeSim(prog, sim)
         closing.append(fake)
         assert fake.hello[:3] == ["HELLO", "goalkeeper", prog.revision]
-        py = load_controller(prog)()
+        py = load_controller(prog)({"K_U": 1.25})
         stim = Stimulus(prog, seed=9)  # with special values: they travel as text both ways
-        for _ in range(100):
+        for cycle in range(1, 101):
             s = stim.sensors()
             got = fake.cycle_once(s, py.SENSORS)
-            want = py.step(s)
-            assert struct.pack("<3d", *got) == struct.pack("<3d", *[want[a] for a in py.ACTUATORS]) or all(
-                a == b or (a != a and b != b) for a, b in zip(got, want.values(), strict=True)
-            )
+            out = py.step(s)
+            want = [out[a] for a in py.ACTUATORS]
+            assert all(same(a, b) for a, b in zip(got, want, strict=True)), (cycle, got, want)
         fake.bye()
         assert proc.wait(timeout=10) == 0
         assert "100 cycles" in proc.stderr.read()
@@ -187,7 +188,7 @@ def test_robot_program_in_lock_step_with_monitoring():
         magic, version, cycle, n = struct.unpack("<4sIII", data[-size:][:16])
         assert (magic, version, cycle, n) == (b"DDMN", 1, 100, py.TRACE_SIZE)
         last = struct.unpack(f"<{n}d", data[-size:][16:])
-        assert all(a == b or (a != a and b != b) for a, b in zip(last, py.trace(), strict=True))
+        assert all(same(a, b) for a, b in zip(last, py.trace(), strict=True))
     finally:
         if proc.poll() is None:
             proc.kill()
@@ -326,6 +327,10 @@ def test_fixed_period_loop_sleeps_to_deadlines_and_counts_overruns(tmp_path):
     )
     overruns = int(late.stderr.split(" overruns")[0].rsplit(" ", 1)[1])
     assert overruns > 0
+    bad = subprocess.run(
+        [str(tmp_path / "robot"), "--param", "NOPE=1"], capture_output=True, text=True, timeout=30
+    )
+    assert bad.returncode == 2 and "unknown parameter NOPE" in bad.stderr
 
 
 def test_c_abi_by_name_and_index():

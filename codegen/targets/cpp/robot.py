@@ -54,6 +54,7 @@ def robot_files(program: ir.Program) -> list[GeneratedFile]:
         "actuators": actuators,
         "actuator_list": ", ".join(a["name"] for a in actuators) or "none",
         "public": [{"member": ident(s.name), "field": fields[s.name]} for s in program.public],
+        "params": [{"name": _cstr(p.name), "member": ident(p.name)} for p in program.parameters],
         "flags": " ".join(f for f in [*FLAGS, *WARNINGS] if not f.startswith(("-std", "-O"))),
     }
     return [

@@ -20,6 +20,7 @@
 //                      little-endian) and n little-endian doubles in the order of the monitor file
 //   --period S         cycle period in seconds (default the model's)
 //   --cycles N         stop after N cycles (default: run until SIGINT/SIGTERM or the platform ends)
+//   --param NAME=VALUE set a parameter (repeatable)
 //   --quiet            no overrun reports while running
 // plus the platform's own options (platform_sim.cpp: --sim HOST:PORT).
 
@@ -31,10 +32,56 @@
 
 #include <array>
 #include <cstdint>
+#include <cstring>
+
+#include "ddrt.hpp"
 
 namespace {
 
 constexpr std::size_t TEAM = dd_model::TEAM_SIZE;
+
+bool set_param(dd_model::State* st, const char* name, double value) {
+    if (std::strcmp(name, "GAMMA") == 0) {
+        ddrt::from_double(value, &st->GAMMA);
+        return true;
+    }
+    if (std::strcmp(name, "V_MAX") == 0) {
+        ddrt::from_double(value, &st->V_MAX);
+        return true;
+    }
+    if (std::strcmp(name, "K_W") == 0) {
+        ddrt::from_double(value, &st->K_W);
+        return true;
+    }
+    if (std::strcmp(name, "K_V") == 0) {
+        ddrt::from_double(value, &st->K_V);
+        return true;
+    }
+    if (std::strcmp(name, "NEAR_BALL") == 0) {
+        ddrt::from_double(value, &st->NEAR_BALL);
+        return true;
+    }
+    if (std::strcmp(name, "SUPPORT_DIST") == 0) {
+        ddrt::from_double(value, &st->SUPPORT_DIST);
+        return true;
+    }
+    if (std::strcmp(name, "OBSTACLE_DIST") == 0) {
+        ddrt::from_double(value, &st->OBSTACLE_DIST);
+        return true;
+    }
+    if (std::strcmp(name, "KICK_ALIGN") == 0) {
+        ddrt::from_double(value, &st->KICK_ALIGN);
+        return true;
+    }
+    if (std::strcmp(name, "KICK_DIST") == 0) {
+        ddrt::from_double(value, &st->KICK_DIST);
+        return true;
+    }
+    (void)st;
+    (void)name;
+    (void)value;
+    return false;
+}
 
 void read_sensors(dd_model::State* st) {
     st->ir = dd_platform_io::read_ir();
@@ -104,6 +151,7 @@ void set_mates(dd_model::State* st, const dd_protocol::Message* const* mates, st
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -302,7 +350,8 @@ void put_f64(std::uint8_t* p, double v) {
 int usage(const char* argv0) {
     std::fprintf(stderr,
                  "usage: %s [--id N] [--listen PORT] [--mate HOST:PORT]... [--mate-timeout S] "
-                 "[--monitor HOST:PORT] [--period S] [--cycles N] [--quiet] [platform options]\n",
+                 "[--monitor HOST:PORT] [--period S] [--cycles N] [--param NAME=VALUE]... [--quiet] "
+                 "[platform options]\n",
                  argv0);
     return 2;
 }
@@ -318,6 +367,7 @@ int main(int argc, char** argv) {
     Link monitor;
     bool monitoring = false;
     std::string listen_port;
+    std::vector<std::pair<std::string, double>> params;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         bool has = i + 1 < argc;
@@ -336,7 +386,12 @@ int main(int argc, char** argv) {
             monitoring = true;
         } else if (a == "--period" && has) period = std::strtod(argv[++i], nullptr);
         else if (a == "--cycles" && has) max_cycles = std::strtoll(argv[++i], nullptr, 10);
-        else if (a == "--quiet") quiet = true;
+        else if (a == "--param" && has) {
+            std::string spec = argv[++i];
+            std::size_t eq = spec.find('=');
+            if (eq == std::string::npos) return usage(argv[0]);
+            params.emplace_back(spec.substr(0, eq), std::strtod(spec.c_str() + eq + 1, nullptr));
+        } else if (a == "--quiet") quiet = true;
         else if (a == "--help" || a == "-h") return usage(argv[0]);
         // anything else belongs to the platform
     }
@@ -353,6 +408,12 @@ int main(int argc, char** argv) {
     static dd_model::State st;
     dd_model::dd_defaults(&st);
     dd_model::dd_reset(&st);
+    for (const auto& p : params) {
+        if (!set_param(&st, p.first.c_str(), p.second)) {
+            std::fprintf(stderr, "unknown parameter %s\n", p.first.c_str());
+            return 2;
+        }
+    }
 
     std::vector<std::uint8_t> frame(16 + 8 * dd_model::TRACE_SIZE);
     std::array<double, dd_model::TRACE_SIZE> trace{};
