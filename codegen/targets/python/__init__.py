@@ -7,11 +7,11 @@ the module and returns its `Controller` class.
 
 from __future__ import annotations
 
-import contextlib
 import hashlib
 import importlib
 import importlib.util
 import os
+import shutil
 import sys
 import tempfile
 from pathlib import Path
@@ -286,8 +286,10 @@ def load_controller(program: ir.Program) -> type:
         for f in files:
             (tmp / f.path).write_text(f.content)
         (tmp / "__init__.py").write_text("")
-        with contextlib.suppress(OSError):  # another process was first; its files are the same
+        try:
             tmp.rename(folder)
+        except OSError:  # another process was first; its files are the same
+            shutil.rmtree(tmp, ignore_errors=True)
     spec = importlib.util.spec_from_file_location(
         package, folder / "__init__.py", submodule_search_locations=[str(folder)]
     )
