@@ -165,7 +165,7 @@ class Engine:
         for board in self.blackboards:
             board.deliver(k)
         self.frame = self.sensors.read()  # kept for viewers (laser rays)
-        readings = self.frame.robots()
+        readings = self.frame.robots(lists=True)  # lists: the controllers convert them faster
         states = []
         command = self._command
         command[:] = 0.0

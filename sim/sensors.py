@@ -107,6 +107,18 @@ class Sensors:
             self._config = self._native_config()
             self._bound: tuple = ()
             self._uniform = np.empty((n, len(VISION_TARGETS)))
+            self._uniform_address = self._uniform.ctypes.data
+            self._noise_size = n * (p.laser_beams + len(p.ir_mounts) + 11)
+            if rng is not None:
+                _check_buffer("noise table", self.gauss.table)
+                self._table_address = self.gauss.table.ctypes.data
+            # The kernel's output rows: 4 vision angles, 4 distances, odometry x, y, phi; seen flags.
+            self._scalar_names = [f"{t}_angle" for t in VISION_TARGETS] + [
+                f"{t}_dist" for t in VISION_TARGETS
+            ]
+            self._scalar_names += ["odo_x", "odo_y", "odo_phi"]
+            self._seen_names = [f"{t}_seen" for t in VISION_TARGETS]
+            self._new_pool()
 
     def reset_odometry(self, indices=None) -> None:
         """Odometry starts again at the robots' present poses (after a restart or when joining)."""
@@ -178,37 +190,48 @@ class Sensors:
         return c
 
     def _read_native(self) -> SensorFrame:
-        w, p = self.world, self.world.platform
-        n, beams, n_ir = w.n, p.laser_beams, len(p.ir_mounts)
+        w = self.world
         bound = self._bound
         if not bound or bound[0] is not w.pose or bound[1] is not w.active or bound[2] is not w.ball:
             self._bind()
         noise = uniform = None
         if self.rng is not None:
             # The same draws in the same order as the numpy path: the noise window, then dropouts.
-            noise = self.gauss.normal(1.0, (n, beams + n_ir + 11))
-            uniform = self.rng.random(out=self._uniform)
-        floats = np.empty(n * (beams + n_ir + 11))
-        seen = np.empty(4 * n, dtype=bool)
+            # The window is GaussianTable.normal(1.0, ...) without its copy: a view of the table
+            # (scale 1 changes nothing); test_native checks that both paths read the same noise.
+            table, size = self.gauss.table, self._noise_size
+            noise = self._table_address + 8 * int(self.gauss.rng.integers(0, len(table) - size))
+            self.rng.random(out=self._uniform)
+            uniform = self._uniform_address
+        row = self._pool_row
+        if row == len(self._pool_laser):
+            self._new_pool()
+            row = 0
+        self._pool_row = row + 1
+        floats, seen = self._pool_addresses
         self._kernel.dds_read(
-            self._config_ref,
-            None if noise is None else noise.ctypes.data,
-            None if uniform is None else uniform.ctypes.data,
-            floats.ctypes.data,
-            seen.ctypes.data,
+            self._config_ref, noise, uniform, floats + row * self._pool_float_bytes, seen + row * 4 * w.n
         )
-        at = n * beams
-        out = {"laser": floats[:at].reshape(n, beams), "ir": floats[at : at + n * n_ir].reshape(n, n_ir)}
-        scalars = floats[at + n * n_ir :].reshape(11, n)
-        seen = seen.reshape(4, n)
-        for k, name in enumerate(VISION_TARGETS):
-            out[f"{name}_seen"] = seen[k]
-            out[f"{name}_angle"] = scalars[k]
-            out[f"{name}_dist"] = scalars[4 + k]
-        out["odo_x"], out["odo_y"], out["odo_phi"] = scalars[8], scalars[9], scalars[10]
+        out = dict(zip(self._scalar_names, self._pool_scalars[row], strict=True))
+        out.update(zip(self._seen_names, self._pool_seen[row], strict=True))
+        out["laser"], out["ir"] = self._pool_laser[row], self._pool_ir[row]
         out["bumper"] = w.bumper.copy()
         out["robot_id"] = self.robot_id
         return SensorFrame({name: out[name] for name in self.names}, self.kinds)
+
+    def _new_pool(self, rows: int = 64) -> None:
+        """Output buffers for the next `rows` cycles, one allocation; never reused, so a frame
+        (or a reading's array) kept by a caller stays as it was."""
+        p, n = self.world.platform, self.world.n
+        beams, n_ir = p.laser_beams, len(p.ir_mounts)
+        block = np.empty((rows, n * (beams + n_ir + 11)))
+        self._pool_laser = block[:, : n * beams].reshape(rows, n, beams)
+        self._pool_ir = block[:, n * beams : n * (beams + n_ir)].reshape(rows, n, n_ir)
+        self._pool_scalars = block[:, n * (beams + n_ir) :].reshape(rows, 11, n)
+        self._pool_seen = np.empty((rows, 4, n), dtype=bool)
+        self._pool_float_bytes = block.strides[0]
+        self._pool_addresses = block.ctypes.data, self._pool_seen.ctypes.data
+        self._pool_row = 0
 
     def _bind(self) -> None:
         """Point the kernel at the world's present arrays (done again if the world replaces one)."""

@@ -21,6 +21,7 @@ from sim.platform import RobotPlatform
 
 KICK_CONE = math.radians(30.0)  # the kicker hits a ball within +-30 degrees of the heading
 BUMPER_RANGE = 1e-3  # m: the bumper ring reports contact within 1 mm
+SEPARATION_PASSES = 60  # at most, per step; a pile of robots settles in a few
 
 
 @dataclass(frozen=True)
@@ -93,58 +94,85 @@ class World:
             self._native_setup()
 
     def _native_setup(self) -> None:
-        b, caps = self.body, self._robot_capsules
-        f64 = np.ascontiguousarray
-        # Kept alive here: the kernel gets their addresses.
-        self._native_static = keep = [
-            f64(caps.a, dtype=np.float64),
-            f64(caps.e, dtype=np.float64),
-            f64(caps.radius, dtype=np.float64),
-            f64(caps.inv_length2, dtype=np.float64),
-            f64(caps.fallback, dtype=np.float64),
-            f64(np.concatenate([caps.lo, caps.hi]), dtype=np.float64),
-            f64(np.concatenate([self._static_lo, self._static_hi]), dtype=np.float64),
-            np.array([b.max_speed, b.max_turn, b.max_accel, b.max_turn_accel], dtype=np.float64),
-        ]
-        self._caps_args = [a.ctypes.data for a in keep[:5]] + [len(caps.a), keep[5].ctypes.data]
-        self._limits = keep[7].ctypes.data
-        self._bound: tuple = ()
-        ph, balls = self.physics, self._ball_capsules
-        ball = [
-            f64(self.segments, dtype=np.float64),
-            f64(self.normals, dtype=np.float64),
-            f64(self.segment_restitution, dtype=np.float64),
-            f64(self.posts, dtype=np.float64).reshape(-1, 3),
-            keep[6],
-            *(f64(x, dtype=np.float64) for x in (balls.a, balls.e, balls.radius, balls.inv_length2)),
-            f64(balls.fallback, dtype=np.float64),
-            f64(np.concatenate([balls.lo, balls.hi]), dtype=np.float64),
-        ]
-        keep += ball
-        c = self._ball_config = native_kernel.BallConfig()
-        c.n, c.n_segments, c.n_posts, c.max_bounces = self.n, len(self.segments), len(ball[3]), ph.max_bounces
+        b, ph, caps, balls = self.body, self.physics, self._robot_capsules, self._ball_capsules
+        c = self._config = native_kernel.WorldConfig()
+        c.n, c.n_segments, c.n_posts, c.max_bounces = (
+            self.n,
+            len(self.segments),
+            len(self.posts),
+            ph.max_bounces,
+        )
+        c.n_capsules, c.iterations = len(caps.a), SEPARATION_PASSES
         c.dt, c.robot_radius, c.ball_radius = self.dt, self.radius, ph.radius
         c.rolling_decel, c.soft_restitution = ph.rolling_decel, ph.soft_restitution
-        names = ("segments", "normals", "restitution", "posts", "boxes", "a", "e", "radius")
-        for name, array in zip((*names, "inv_length2", "fallback", "caps_lo_hi"), ball, strict=True):
+        c.kick_reach, c.kick_speed, c.kick_cone, c.bumper_range = (
+            b.kick_reach,
+            b.kick_speed,
+            KICK_CONE,
+            BUMPER_RANGE,
+        )
+        # Both capsule sets come from the same obstacles: only their boxes (margins) differ.
+        static = {
+            "limits": [b.max_speed, b.max_turn, b.max_accel, b.max_turn_accel],
+            "segments": self.segments,
+            "normals": self.normals,
+            "restitution": self.segment_restitution,
+            "posts": np.asarray(self.posts).reshape(-1, 3),
+            "boxes": np.concatenate([self._static_lo, self._static_hi]),
+            "a": caps.a,
+            "e": caps.e,
+            "radius": caps.radius,
+            "inv_length2": caps.inv_length2,
+            "fallback": caps.fallback,
+            "ball_lo_hi": np.concatenate([balls.lo, balls.hi]),
+            "robot_lo_hi": np.concatenate([caps.lo, caps.hi]),
+        }
+        self._native_static = {k: np.ascontiguousarray(v, dtype=np.float64) for k, v in static.items()}
+        for name, array in self._native_static.items():  # kept alive here: the kernel has their addresses
             setattr(c, name, array.ctypes.data)
-        c.n_capsules = len(balls.a)
-        self._ball_config_ref = ctypes.byref(c)
+        self._config_ref = ctypes.byref(c)
+        self._bound: tuple = ()
+        self._command_address: tuple = (None, 0)
 
-    def _addresses(self) -> tuple:
-        """Addresses of pose, speed, active, bumper, ball (taken again if the world replaced one)."""
-        b = self._bound
-        same = b and b[0] is self.pose and b[1] is self.speed and b[2] is self.active
-        if same and b[3] is self.bumper and b[4] is self.ball:
-            return b[5]
-        arrays = (self.pose, self.speed, self.active, self.bumper, self.ball)
-        shapes = ((self.n, 3), (self.n, 2), (self.n,), (self.n,), (4,))
-        for name, a, shape in zip(("pose", "speed", "active", "bumper", "ball"), arrays, shapes, strict=True):
-            dtype = np.bool_ if name in ("active", "bumper") else np.float64
+    def _bind_native(self) -> None:
+        """Point the kernel at the world's present arrays (again whenever one was replaced)."""
+        n = self.n
+        arrays = {
+            "pose": (self.pose, np.float64, (n, 3)),
+            "speed": (self.speed, np.float64, (n, 2)),
+            "active": (self.active, np.bool_, (n,)),
+            "bumper": (self.bumper, np.bool_, (n,)),
+            "touched": (self.touched, np.bool_, (n,)),
+            "kick_held": (self.kick_held, np.bool_, (n,)),
+            "ball": (self.ball, np.float64, (4,)),
+        }
+        for name, (a, dtype, shape) in arrays.items():
             if a.dtype != dtype or a.shape != shape or not a.flags.c_contiguous:
                 raise ValueError(f"world.{name} must be a C-contiguous {np.dtype(dtype).name} array {shape}")
-        self._bound = (*arrays, tuple(a.ctypes.data for a in arrays))
-        return self._bound[5]
+            setattr(self._config, name, a.ctypes.data)
+        self._bound = tuple(a for a, _, _ in arrays.values())
+
+    def _native_step(self, command: np.ndarray) -> None:
+        b = self._bound
+        if not (
+            b
+            and b[0] is self.pose
+            and b[1] is self.speed
+            and b[2] is self.active
+            and b[3] is self.bumper
+            and b[4] is self.touched
+            and b[5] is self.kick_held
+            and b[6] is self.ball
+        ):
+            self._bind_native()
+        kept, address = self._command_address
+        if command is not kept:  # the engine passes the same array every cycle
+            command = np.ascontiguousarray(command, dtype=np.float64)
+            if command.shape != (self.n, 3):
+                raise ValueError(f"commands must be ({self.n}, 3), not {command.shape}")
+            address = command.ctypes.data
+            self._command_address = (command, address)
+        self._native.dds_step(self._config_ref, address)
 
     # ----- placing things -----------------------------------------------------------------------
 
@@ -161,6 +189,11 @@ class World:
 
     def step(self, command: np.ndarray) -> None:
         """Advance by one cycle with commands (N, 3): u, w, kick per robot (inactive rows ignored)."""
+        if self._native is not None:
+            self._native_step(command)
+            self.time += self.dt
+            self.cycle += 1
+            return
         self.touched[:] = False
         self._drive(command)
         self._separate_robots()
@@ -171,13 +204,6 @@ class World:
 
     def _drive(self, command: np.ndarray) -> None:
         b, dt = self.body, self.dt
-        if self._native is not None:
-            command = np.ascontiguousarray(command, dtype=np.float64)
-            if command.shape != (self.n, 3):
-                raise ValueError(f"commands must be ({self.n}, 3), not {command.shape}")
-            pose, speed, active, _, _ = self._addresses()
-            self._native.dds_drive(pose, speed, active, command.ctypes.data, self.n, self._limits, dt)
-            return
         # np.minimum/np.maximum rather than np.clip: its Python wrapper costs more than the work.
         target_u = np.minimum(np.maximum(command[:, 0], -b.max_speed), b.max_speed)
         target_w = np.minimum(np.maximum(command[:, 1], -b.max_turn), b.max_turn)
@@ -193,14 +219,8 @@ class World:
         self.pose[:, 1] += u * dt * np.sin(mid)
         self.pose[:, 2] = wrap(self.pose[:, 2] + w * dt)
 
-    def _separate_robots(self, iterations: int = 60) -> None:
+    def _separate_robots(self, iterations: int = SEPARATION_PASSES) -> None:
         """Push robots out of walls, posts and each other until nothing overlaps."""
-        if self._native is not None:
-            pose, _, active, bumper, _ = self._addresses()
-            self._native.dds_separate(
-                pose, active, self.n, self.radius, BUMPER_RANGE, iterations, *self._caps_args, bumper
-            )
-            return
         idx = np.flatnonzero(self.active)
         self.bumper[:] = False
         if not len(idx):
@@ -251,11 +271,6 @@ class World:
         ph, dt = self.physics, self.dt
         rb = ph.radius
         reach = self.radius + rb
-        if self._native is not None:
-            pose, speed, active, _, ball = self._addresses()
-            touched = self._touched_address()
-            self._native.dds_move_ball(self._ball_config_ref, ball, pose, speed, active, touched)
-            return
         if self._free_roll(reach):
             # Plain floats: the same IEEE operations as the array expressions, without their overhead.
             x, y, vx, vy = self.ball.tolist()
@@ -323,12 +338,6 @@ class World:
         else:
             vel[:] = 0.0  # trapped: too many bounces in one step
         self.ball[:2], self.ball[2:] = pos, vel
-
-    def _touched_address(self) -> int:
-        t = self.touched
-        if t.dtype != np.bool_ or t.shape != (self.n,) or not t.flags.c_contiguous:
-            raise ValueError(f"world.touched must be a C-contiguous bool array ({self.n},)")
-        return t.ctypes.data
 
     def _free_roll(self, reach: float) -> bool:
         robots = self.pose[self.active, :2]

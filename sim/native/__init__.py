@@ -108,14 +108,16 @@ class SensorConfig(ctypes.Structure):
     )
 
 
-class BallConfig(ctypes.Structure):
-    """Mirror of `BallConfig` in world.cpp (the pointers are numpy buffers kept alive by the world)."""
+class WorldConfig(ctypes.Structure):
+    """Mirror of `WorldConfig` in world.cpp (the pointers are numpy buffers kept alive by the world)."""
 
     _fields_ = _fields(
-        (_I, "n n_segments n_posts max_bounces"),
+        (_I, "n n_segments n_posts max_bounces n_capsules iterations"),
         (_D, "dt robot_radius ball_radius rolling_decel soft_restitution"),
-        (_P, "segments normals restitution posts boxes a e radius inv_length2 fallback caps_lo_hi"),
-        (_I, "n_capsules"),
+        (_D, "kick_reach kick_speed kick_cone bumper_range"),
+        (_P, "limits segments normals restitution posts boxes"),
+        (_P, "a e radius inv_length2 fallback ball_lo_hi robot_lo_hi"),
+        (_P, "pose speed active bumper touched kick_held ball"),
     )
 
 
@@ -131,6 +133,8 @@ def library() -> ctypes.CDLL:
     lib.dds_drive.restype = None
     lib.dds_rolls_freely.argtypes = [_P, _D, _P, _I, _P, _P, _I, _D]
     lib.dds_rolls_freely.restype = ctypes.c_int
-    lib.dds_move_ball.argtypes = [ctypes.POINTER(BallConfig), _P, _P, _P, _P, _P]
+    lib.dds_move_ball.argtypes = [ctypes.POINTER(WorldConfig), _P, _P, _P, _P, _P]
     lib.dds_move_ball.restype = None
+    lib.dds_step.argtypes = [ctypes.POINTER(WorldConfig), _P]
+    lib.dds_step.restype = None
     return lib

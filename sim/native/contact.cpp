@@ -121,7 +121,7 @@ extern "C" {
 
 // pose: n x 3 (x, y changed in place); capsules as in StaticCapsules; bumper: n, written.
 // Returns the number of passes made.
-int dds_separate(double* pose, const uint8_t* active, int32_t n, double radius, double touch,
+int32_t dds_separate(double* pose, const uint8_t* active, int32_t n, double radius, double touch,
                  int32_t iterations, const double* a, const double* e, const double* cap_radius,
                  const double* inv_length2, const double* fallback, int32_t m, const double* lo_hi,
                  uint8_t* bumper) {

@@ -98,21 +98,31 @@ int32_t dds_rolls_freely(const double* ball, double dt, const double* lo_hi, int
     return 1;
 }
 
-// Layout shared with sim/native/__init__.py (BallConfig).
-struct BallConfig {
-    int32_t n, n_segments, n_posts, max_bounces;
+// Layout shared with sim/native/__init__.py (WorldConfig); the pointers stay valid between calls.
+struct WorldConfig {
+    int32_t n, n_segments, n_posts, max_bounces, n_capsules, iterations;
     double dt, robot_radius, ball_radius, rolling_decel, soft_restitution;
+    double kick_reach, kick_speed, kick_cone, bumper_range;
+    const double* limits;       // max_speed, max_turn, max_accel, max_turn_accel
     const double* segments;     // n_segments x 4
     const double* normals;      // n_segments x 2
     const double* restitution;  // n_segments
     const double* posts;        // n_posts x 3
     const double* boxes;        // static boxes grown by the ball radius: (S + P) lows, then highs
-    const double *a, *e, *radius, *inv_length2, *fallback, *caps_lo_hi;  // StaticCapsules (ball)
-    int32_t n_capsules;
+    // StaticCapsules of the field: shared parts, then the boxes for the ball and for robots
+    const double *a, *e, *radius, *inv_length2, *fallback, *ball_lo_hi, *robot_lo_hi;
+    // the world's arrays, updated in place
+    double* pose;        // n x 3
+    double* speed;       // n x 2
+    const uint8_t* active;
+    uint8_t* bumper;
+    uint8_t* touched;
+    uint8_t* kick_held;
+    double* ball;        // 4
 };
 
 // World._move_ball: ball (x, y, vx, vy) in place, touched[i] set for robots that hit it.
-void dds_move_ball(const BallConfig* c, double* ball, const double* pose, const double* speed,
+void dds_move_ball(const WorldConfig* c, double* ball, const double* pose, const double* speed,
                    const uint8_t* active, uint8_t* touched) {
     const double dt = c->dt, rb = c->ball_radius, reach = c->robot_radius + rb;
     const int n = c->n, ns = c->n_segments, np_ = c->n_posts;
@@ -151,7 +161,7 @@ void dds_move_ball(const BallConfig* c, double* ball, const double* pose, const 
     }
     // A ball pushed into a wall or post by a robot is put back on the field side.
     const dds::Capsules caps{c->a, c->e, c->radius, c->inv_length2, c->fallback,
-                             c->caps_lo_hi, c->caps_lo_hi + 2 * c->n_capsules, c->n_capsules};
+                             c->ball_lo_hi, c->ball_lo_hi + 2 * c->n_capsules, c->n_capsules};
     if (caps.near(pos.x, pos.y)) {
         std::vector<double> p{pos.x, pos.y};
         const std::vector<int> rows{0};
@@ -267,6 +277,45 @@ void dds_move_ball(const BallConfig* c, double* ball, const double* pose, const 
     }
     if (bounces == c->max_bounces) vel = {0.0, 0.0};  // trapped: too many bounces in one step
     ball[0] = pos.x, ball[1] = pos.y, ball[2] = vel.x, ball[3] = vel.y;
+}
+
+int32_t dds_separate(double* pose, const uint8_t* active, int32_t n, double radius, double touch,
+                     int32_t iterations, const double* a, const double* e, const double* cap_radius,
+                     const double* inv_length2, const double* fallback, int32_t m, const double* lo_hi,
+                     uint8_t* bumper);
+
+// World._kick: on the rising edge of kick > 0.5, the nearest robot with the ball within reach
+// and within the cone about its heading kicks it.
+void dds_kick(const WorldConfig* c, const double* command) {
+    const int n = c->n;
+    int best = -1;
+    double best_gap = INFINITY;
+    for (int i = 0; i < n; ++i) {
+        const bool pressed = command[3 * i + 2] > 0.5;
+        const bool rising = pressed && !c->kick_held[i] && c->active[i];
+        c->kick_held[i] = pressed;
+        if (!rising) continue;
+        const double dx = c->ball[0] - c->pose[3 * i], dy = c->ball[1] - c->pose[3 * i + 1];
+        const double gap = std::hypot(dx, dy) - c->robot_radius - c->ball_radius;
+        const double bearing = std::fabs(wrap(std::atan2(dy, dx) - c->pose[3 * i + 2]));
+        if (gap <= c->kick_reach && bearing <= c->kick_cone && gap < best_gap) best = i, best_gap = gap;
+    }
+    if (best >= 0) {
+        const double phi = c->pose[3 * best + 2];
+        c->ball[2] = c->kick_speed * std::cos(phi);
+        c->ball[3] = c->kick_speed * std::sin(phi);
+        c->touched[best] = 1;
+    }
+}
+
+// World.step without the clock: drive, contacts, kick, ball (commands n x 3: u, w, kick).
+void dds_step(const WorldConfig* c, const double* command) {
+    for (int i = 0; i < c->n; ++i) c->touched[i] = 0;
+    dds_drive(c->pose, c->speed, c->active, command, c->n, c->limits, c->dt);
+    dds_separate(c->pose, c->active, c->n, c->robot_radius, c->bumper_range, c->iterations, c->a, c->e,
+                 c->radius, c->inv_length2, c->fallback, c->n_capsules, c->robot_lo_hi, c->bumper);
+    dds_kick(c, command);
+    dds_move_ball(c, c->ball, c->pose, c->speed, c->active, c->touched);
 }
 
 }  // extern "C"

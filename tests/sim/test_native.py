@@ -116,7 +116,7 @@ def test_contacts_match_the_numpy_reference(field, platform, seed):
     piles = np.column_stack([centre[0] + rng.normal(0, 0.25, 8), centre[1] + rng.normal(0, 0.25, 8)])
     for w in worlds:
         w.pose[:, :2] = piles
-        w._separate_robots()
+        w.step(np.zeros((w.n, 3)))  # standing still: the step only resolves the overlaps
     np.testing.assert_allclose(worlds[1].pose, worlds[0].pose, rtol=0, atol=TOLERANCE)
     assert np.array_equal(worlds[1].bumper, worlds[0].bumper)
     assert worlds[0].bumper[worlds[0].active].any()  # there was contact to resolve
