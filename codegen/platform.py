@@ -44,8 +44,15 @@ class FunctionDecl(_Strict):
     params: list[TypeSpec]
     returns: TypeSpec
     doc: str | None = None
-    python: str = Field(description="the implementation's name in the Python wrapper module")
-    cpp: str = Field(description="the implementation's qualified name in the C++ wrapper header")
+    # Implementation names reach generated code: identifiers only (C++: qualified with ::).
+    python: str = Field(
+        pattern=r"^[A-Za-z_][A-Za-z0-9_]*$",
+        description="the implementation's name in the Python wrapper module",
+    )
+    cpp: str = Field(
+        pattern=r"^[A-Za-z_][A-Za-z0-9_]*(::[A-Za-z_][A-Za-z0-9_]*)*$",
+        description="the implementation's qualified name in the C++ wrapper header",
+    )
 
 
 class Platform(_Strict):

@@ -42,10 +42,17 @@ def build_symbols(doc: ModelDocument, platform: Platform) -> Symbols:
             problems.append(
                 error("E025", f"actuator {a.name!r} must be a float (a sum of targets)", state=a.name)
             )
-    for name in doc.parameters:
+    for name, value in doc.parameters.items():
         if name in taken:
             problems.append(error("E011", f"parameter {name!r} has the name of {taken[name]}"))
         taken[name] = "a parameter"
+        if isinstance(value, int) and not isinstance(value, bool) and not -(2**31) <= value < 2**31:
+            problems.append(
+                error(
+                    "E027",
+                    f"parameter {name!r} = {value} does not fit a 32-bit int; write {value}.0 for a float",
+                )
+            )
     actuators = {a.name for a in platform.actuators}
     for s in doc.states:
         if s.name in taken:

@@ -76,6 +76,7 @@ BROKEN = {
     ),
     "E024 bad init": (_state("a", init="high"), "E001"),
     "E024 init of wrong type": (_state("a", init=True), "E024"),
+    "E027 int parameter beyond 32 bits": (lambda d: d["parameters"].update(BIG=10_000_000_000), "E027"),
     # processors against the architecture
     "E030 higher level without level": (_proc("top", level=None), "E030"),
     "E031 elementary with level": (_proc("act", level=2), "E031"),

@@ -82,3 +82,15 @@ def test_an_unquoted_yaml_boolean_as_a_name_says_to_quote_it():
     doc["parameters"] = yaml.safe_load("{ON: true, G: 0.1, N: 3}")
     (d,) = check_document(doc).diagnostics
     assert "parameters, the name True" in d.message and "quote the name" in d.message
+
+
+def test_an_extension_implementation_name_must_be_an_identifier():
+    platform = yaml.safe_load((PLATFORM_DIR / "gmd-robot.yaml").read_text())
+    platform["functions"][0]["cpp"] = 'x; system("rm -rf /"); //'
+    platform["functions"][1]["python"] = "__import__('os').system"
+    doc = base()
+    doc["platform"] = platform
+    messages = [d.message for d in check_document(doc).diagnostics]
+    assert any("functions[0].cpp" in m for m in messages) and any(
+        "functions[1].python" in m for m in messages
+    )

@@ -166,11 +166,21 @@ def test_hostile_extension_implementation_names_are_refused():
     }
     doc["processors"][0]["code"] = "s = f(ball_dist);"
     result = check_document(doc)
-    assert result.ok, [str(d) for d in result.diagnostics]
+    assert not result.ok
+    messages = " ".join(d.message for d in result.diagnostics)
+    assert "functions[0].python" in messages and "functions[0].cpp" in messages
+
+    # The targets refuse them too, should a platform ever bypass the checker's validation.
+    doc["platform"]["functions"][0].update(python="f_impl", cpp="f_impl")
+    program = check_document(doc).program
+    hostile = program.platform.functions[0].model_copy(
+        update={"python": "__import__('os').system", "cpp": 'std::system("x"); double g'}
+    )
+    program.platform = program.platform.model_copy(update={"functions": [hostile]})
     with pytest.raises(ValueError):
-        python.render(result.program)
+        python.render(program)
     with pytest.raises(ValueError):
-        cpp.render(result.program)
+        cpp.render(program)
 
 
 def test_compilation_has_a_time_limit(tmp_path):
