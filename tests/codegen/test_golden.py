@@ -1,4 +1,4 @@
-"""The generated Python and C++ of the examples are the committed golden files, byte for byte.
+"""The generated files of the examples (every target) are the committed golden files, byte for byte.
 
 A change to a template or a printer shows up here as a diff to review; accept it with
 `python -m tests.golden.regen` (`make regen`) and commit the golden files with the change.

@@ -17,7 +17,7 @@ from codegen.check import check_document
 HERE = Path(__file__).resolve().parent
 EXAMPLES = HERE.parents[1] / "examples"
 MODELS = ("goalkeeper", "field_player")
-TARGETS = ("python", "cpp")
+TARGETS = ("python", "cpp", "protocol", "docs", "monitor")
 COMMAND = "python -m tests.golden.regen"
 
 
