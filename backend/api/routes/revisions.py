@@ -28,6 +28,15 @@ router = APIRouter(prefix="/models/{model_id}", tags=["revisions"])
 NOT_FOUND = {404: {"model": Message, "description": "No such model or revision, or you may not read it."}}
 
 
+# The answers of both ways to save (a JSON document or an uploaded file) besides 201.
+SAVE_RESPONSES = {
+    **NOT_FOUND,
+    403: {"model": Message, "description": "Saving takes the editor or owner role."},
+    409: {"model": Conflict, "description": "The branch head is not `base` any more; nothing was stored."},
+    413: {"description": "A limit (body size, processors, code length) was exceeded."},
+}
+
+
 @router.get("/revisions", summary="List revisions", response_model=list[RevisionSummary], responses=NOT_FOUND)
 def list_revisions(
     model_id: int,
@@ -73,15 +82,7 @@ def list_branches(
     summary="Save a revision",
     response_model=RevisionPublic,
     status_code=status.HTTP_201_CREATED,
-    responses={
-        **NOT_FOUND,
-        403: {"model": Message, "description": "Saving takes the editor or owner role."},
-        409: {
-            "model": Conflict,
-            "description": "The branch head is not `base` any more; nothing was stored.",
-        },
-        413: {"description": "A limit (body size, processors, code length) was exceeded."},
-    },
+    responses=SAVE_RESPONSES,
 )
 def save_revision(
     model_id: int,
@@ -138,15 +139,7 @@ def _store(
     summary="Save an uploaded file as a revision",
     response_model=RevisionPublic,
     status_code=status.HTTP_201_CREATED,
-    responses={
-        **NOT_FOUND,
-        403: {"model": Message, "description": "Saving takes the editor or owner role."},
-        409: {
-            "model": Conflict,
-            "description": "The branch head is not `base` any more; nothing was stored.",
-        },
-        413: {"description": "A limit (body size, processors, code length) was exceeded."},
-    },
+    responses=SAVE_RESPONSES,
 )
 def import_revision(
     model_id: int,
