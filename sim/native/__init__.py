@@ -21,10 +21,11 @@ SOURCES = ("sensors.cpp", "contact.cpp", "world.cpp")
 HEADERS = ("contact.hpp",)
 COMPILER = os.environ.get("DD_CXX", "g++")
 # No fused multiply-add and no fast-math: the kernel rounds as the numpy reference does, step by
-# step. -fno-math-errno only lets sqrt be the instruction (no errno for a negative argument).
+# step. -fno-math-errno only lets sqrt be the instruction (no errno for a negative argument); the
+# vectoriser (not on by default at -O2 in g++ 12) packs the per-beam loops, same IEEE results.
 FLAGS = (
-    "-O2", "-std=c++17", "-fPIC", "-shared", "-ffp-contract=off", "-fno-math-errno",
-    "-Wall", "-Wextra", "-Werror",
+    "-O2", "-ftree-vectorize", "-fvect-cost-model=dynamic", "-std=c++17", "-fPIC", "-shared",
+    "-ffp-contract=off", "-fno-math-errno", "-Wall", "-Wextra", "-Werror",
 )  # fmt: skip
 TIME_LIMIT = 120.0  # seconds for one g++ run
 _HERE = Path(__file__).resolve().parent

@@ -100,6 +100,14 @@ void dds_read(const SensorConfig* c, const double* noise, const double* uniform,
         const double mx = c->laser_mount_x, my = c->laser_mount_y;
         const double ox = x + cp * mx - sp * my, oy = y + sp * mx + cp * my;
         const double centre = phi + c->laser_mount_phi;
+        // The fan (at most 180 degrees) lies in the half plane ahead of its centre direction:
+        // what is wholly behind it, by a margin far above rounding, has no beam and is skipped
+        // before its atan2 (the reference finds an empty beam range for it).
+        const double fc = std::cos(centre), fs = std::sin(centre);
+        auto behind = [&](double wx, double wy, double reach) {
+            const double along = wx * fc + wy * fs + reach;
+            return along < 0.0 && along * along > 1e-12 * (wx * wx + wy * wy + reach * reach);
+        };
         for (int b = 0; b < beams; ++b) {
             wcos[b] = cp * c->beam_cos[b] - sp * c->beam_sin[b];
             wsin[b] = sp * c->beam_cos[b] + cp * c->beam_sin[b];
@@ -115,6 +123,7 @@ void dds_read(const SensorConfig* c, const double* noise, const double* uniform,
         for (int k = 0; k < ns; ++k) {
             const double* s = c->segments + 4 * k;
             const double ax = s[0] - ox, ay = s[1] - oy, bx = s[2] - ox, by = s[3] - oy;
+            if (half <= 0.5 * kPi + 1e-9 && behind(ax, ay, 0.0) && behind(bx, by, 0.0)) continue;
             const double ea = wrap(std::atan2(ay, ax) - centre), eb = wrap(std::atan2(by, bx) - centre);
             double lo = min(ea, eb), hi = max(ea, eb);
             // Seen across the back (+-pi): only one of [hi, pi] and [-pi, lo] can reach the fan.
@@ -143,6 +152,7 @@ void dds_read(const SensorConfig* c, const double* noise, const double* uniform,
             const double d2 = wx * wx + wy * wy;
             const double cc = d2 - r * r;
             if (!(cc > 0.0)) continue;  // an origin inside: its own body
+            if (half <= 0.5 * kPi + 1e-9 && behind(wx, wy, r)) continue;
             const double spread = std::asin(min(r / std::sqrt(d2), 1.0));
             const double middle = wrap(std::atan2(wy, wx) - centre);
             int first, last;
