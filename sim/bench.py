@@ -1,4 +1,8 @@
-"""Speed of the world and the sensors alone (no controllers), for `dd-designer bench sim --speed`."""
+"""Speed of the world and the sensors alone (no controllers), for `dd-designer bench sim --speed`.
+
+`python -m sim.bench` measures the native kernel (sim/native), `python -m sim.bench --reference`
+the numpy reference implementation; `--seconds S` sets the simulated time.
+"""
 
 import math
 import time
@@ -13,20 +17,24 @@ from sim.sensors import Sensors
 from sim.world import World
 
 
-def bench_world(seconds: float = 20.0, seed: int = 1) -> dict:
+def bench_world(seconds: float = 20.0, seed: int = 1, native: bool | None = None) -> dict:
     """Microseconds per 20 ms cycle for physics and for all sensors of the 4 vs 4 match.
 
     The robots follow a fixed script (curves, kicks) so that walls, robots and ball collide as
     in play. Times are CPU time of this process (a shared machine's waiting is not counted);
-    `wall_total_us` is the elapsed time. Example: bench_world(10) -> {"cycles": 500, ...}.
+    `wall_total_us` is the elapsed time. The dictionaries are those the engine hands the
+    controllers (arrays as lists). `native`: the kernel (default, see sim.native.enabled) or the
+    numpy reference. Example: bench_world(10) -> {"cycles": 500, ...}.
     """
     scenario, _ = load_scenario(scenario_path("match-4v4"))
     field, platform = load_field(scenario.field), load_platform()
     poses = [r.pose for t in scenario.teams for r in t.robots]
     team = [k for k, t in enumerate(scenario.teams) for _ in t.robots]
-    world = World(field, platform, poses, team, [t.name for t in scenario.teams], scenario.cycle)
+    world = World(
+        field, platform, poses, team, [t.name for t in scenario.teams], scenario.cycle, native=native
+    )
     world.place_ball((0.0, 0.0), (1.5, 0.7))
-    sensors = Sensors(world, generators(seed)["sensors"])
+    sensors = Sensors(world, generators(seed)["sensors"], native=native)
     cycles = round(seconds / scenario.cycle)
     n = world.n
     phase = np.arange(n) * 0.7
@@ -41,7 +49,7 @@ def bench_world(seconds: float = 20.0, seed: int = 1) -> dict:
         start = time.process_time()
         frame = sensors.read()
         middle = time.process_time()
-        frame.robots()
+        frame.robots(lists=True)
         end = time.process_time()
         world.step(command)
         physics += time.process_time() - end
@@ -51,6 +59,7 @@ def bench_world(seconds: float = 20.0, seed: int = 1) -> dict:
     per = 1e6 / cycles
     total = (physics + reading + dicts) * per
     return {
+        "implementation": "numpy" if world._native is None else "native",
         "cycles": cycles,
         "robots": n,
         "laser_beams": platform.laser_beams,
@@ -64,6 +73,11 @@ def bench_world(seconds: float = 20.0, seed: int = 1) -> dict:
 
 
 if __name__ == "__main__":
+    import argparse
     import json
 
-    print(json.dumps(bench_world(), indent=2))
+    parser = argparse.ArgumentParser(prog="python -m sim.bench", description=__doc__.splitlines()[0])
+    parser.add_argument("--seconds", type=float, default=20.0, help="simulated seconds (default 20)")
+    parser.add_argument("--reference", action="store_true", help="the numpy reference, not the kernel")
+    args = parser.parse_args()
+    print(json.dumps(bench_world(args.seconds, native=False if args.reference else None), indent=2))

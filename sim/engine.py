@@ -27,6 +27,7 @@ from sim.trace import TraceWriter
 from sim.world import World
 
 ACTUATORS = ("u", "w", "kick")
+IDLE = (0.0, 0.0, 0.0)  # the command row of a robot that is not on the field
 
 
 class Controller(Protocol):
@@ -167,19 +168,21 @@ class Engine:
         self.frame = self.sensors.read()  # kept for viewers (laser rays)
         readings = self.frame.robots(lists=True)  # lists: the controllers convert them faster
         states = []
-        command = self._command
-        command[:] = 0.0
-        for j, (t, i, _) in enumerate(self.robots):
-            if not w.active[j]:
+        rows = []  # one numpy assignment for all commands: a row at a time costs more than the rest
+        for j, ((t, i, _), active) in enumerate(zip(self.robots, w.active.tolist(), strict=True)):
+            if not active:
                 states.append(None)
+                rows.append(IDLE)
                 continue
             try:
                 row, values = self._run_controller(j, t, i, readings[j], k)
             except ControllerFault as fault:
                 self.fault = fault
                 return False
-            command[j] = row
+            rows.append(row)
             states.append(values)
+        command = self._command
+        command[:] = rows
         score = [self.referee.score[name] for name in self.teams_scored]
         self.writer.record(k * self.dt, w.pose, w.ball, w.active, score, states)
         # States are checked on the recorded row, all robots at once (the padding is not looked at).

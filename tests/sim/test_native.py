@@ -182,3 +182,10 @@ def test_dd_sim_native_selects_the_implementation(monkeypatch, field, platform):
     monkeypatch.setenv("DD_SIM_NATIVE", "1")
     world = World(field, platform, [[0.0, 0.0, 0.0]], [0], ["blue", "yellow"])
     assert world._native is not None and Sensors(world)._kernel is not None
+
+
+def test_the_bench_measures_either_implementation():
+    from sim.bench import bench_world
+
+    assert bench_world(0.2, native=False)["implementation"] == "numpy"
+    assert bench_world(0.2, native=True)["implementation"] == "native"
