@@ -58,7 +58,12 @@ def _digest() -> str:
 
 def build() -> Path:
     """The shared library, compiled now unless the cache has it."""
-    final = cache_dir() / _digest() / "libddsim.so"
+    folder = cache_dir()
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError:  # a read-only home (a CI sandbox): the temporary folder still caches
+        folder = Path(tempfile.gettempdir()) / f"dd-designer-{os.getuid()}" / "sim-native"
+    final = folder / _digest() / "libddsim.so"
     if final.exists():
         return final
     with tempfile.TemporaryDirectory(prefix="dd-sim-native-") as tmp:

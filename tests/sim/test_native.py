@@ -189,3 +189,13 @@ def test_the_bench_measures_either_implementation():
 
     assert bench_world(0.2, native=False)["implementation"] == "numpy"
     assert bench_world(0.2, native=True)["implementation"] == "native"
+
+
+def test_an_unwritable_cache_folder_falls_back_to_the_temporary_folder(monkeypatch, tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder")
+    monkeypatch.setenv("DD_SIM_NATIVE_CACHE", str(blocker / "cache"))
+    monkeypatch.setattr(native.tempfile, "tempdir", str(tmp_path / "tmp"))
+    (tmp_path / "tmp").mkdir()
+    path = native.build()
+    assert path.is_relative_to(tmp_path / "tmp") and path.exists()
