@@ -1,9 +1,11 @@
-"""The simulator's native kernel: the per-cycle sensor and contact work in C++ (`*.cpp` here).
+"""The simulator's native kernel: the per-cycle work in C++ (the `*.cpp` files here): the sensors
+(laser, infrared, vision, odometry) in one call, the world step (drive, contacts, kick, ball) in another.
 
 `library()` compiles the sources on first use with g++ (-O2 -std=c++17, standard library only) in
 a temporary folder with a time limit, caches the shared library by the hash of the sources and
-flags, and loads it with ctypes. The numpy code in sim/sensors.py and sim/contact.py stays the
-reference; `DD_SIM_NATIVE=0` selects it (tests/sim/test_native.py compares the two).
+flags, and loads it with ctypes. The numpy code in sim/sensors.py, sim/world.py, sim/contact.py
+and sim/geometry.py stays the reference; `DD_SIM_NATIVE=0` selects it (tests/sim/test_native.py
+compares the two).
 """
 
 from __future__ import annotations
@@ -23,9 +25,10 @@ COMPILER = os.environ.get("DD_CXX", "g++")
 # No fused multiply-add and no fast-math: the kernel rounds as the numpy reference does, step by
 # step. -fno-math-errno only lets sqrt be the instruction (no errno for a negative argument); the
 # vectoriser (not on by default at -O2 in g++ 12) packs the per-beam loops, same IEEE results.
+# No -Werror here (a newer g++ must not stop the simulator); a test builds with it.
 FLAGS = (
     "-O2", "-ftree-vectorize", "-fvect-cost-model=dynamic", "-std=c++17", "-fPIC", "-shared",
-    "-ffp-contract=off", "-fno-math-errno", "-Wall", "-Wextra", "-Werror",
+    "-ffp-contract=off", "-fno-math-errno", "-Wall", "-Wextra",
 )  # fmt: skip
 TIME_LIMIT = 120.0  # seconds for one g++ run
 _HERE = Path(__file__).resolve().parent

@@ -199,3 +199,9 @@ def test_an_unwritable_cache_folder_falls_back_to_the_temporary_folder(monkeypat
     (tmp_path / "tmp").mkdir()
     path = native.build()
     assert path.is_relative_to(tmp_path / "tmp") and path.exists()
+
+
+def test_the_kernel_compiles_without_warnings(monkeypatch, tmp_path):
+    monkeypatch.setattr(native, "FLAGS", (*native.FLAGS, "-Werror", "-pedantic"))
+    monkeypatch.setenv("DD_SIM_NATIVE_CACHE", str(tmp_path))
+    assert native.build().exists()
