@@ -113,10 +113,8 @@ class Sensors:
                 _check_buffer("noise table", self.gauss.table)
                 self._table_address = self.gauss.table.ctypes.data
             # The kernel's output rows: 4 vision angles, 4 distances, odometry x, y, phi; seen flags.
-            self._scalar_names = [f"{t}_angle" for t in VISION_TARGETS] + [
-                f"{t}_dist" for t in VISION_TARGETS
-            ]
-            self._scalar_names += ["odo_x", "odo_y", "odo_phi"]
+            angles, dists = ([f"{t}_{what}" for t in VISION_TARGETS] for what in ("angle", "dist"))
+            self._scalar_names = [*angles, *dists, "odo_x", "odo_y", "odo_phi"]
             self._seen_names = [f"{t}_seen" for t in VISION_TARGETS]
             self._new_pool()
 

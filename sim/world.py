@@ -3,8 +3,8 @@
 All robots are one structure of arrays (pose (N, 3), speed (N, 2) as u, w) so that a step is a
 few numpy operations whatever the team size. The ball moves by swept tests against the
 walls, posts and robots, so it cannot pass through a thin post or a wall at the fixed step.
-The drive, the robots' contacts and the ball's free-rolling test run in the native kernel
-(sim/native) unless `native=False` (or DD_SIM_NATIVE=0): the numpy code is the reference.
+The whole step (drive, contacts, kick, ball) runs as one call of the native kernel (sim/native)
+unless `native=False` (or DD_SIM_NATIVE=0): the numpy code here is the reference it is tested against.
 """
 
 import ctypes
@@ -96,21 +96,12 @@ class World:
     def _native_setup(self) -> None:
         b, ph, caps, balls = self.body, self.physics, self._robot_capsules, self._ball_capsules
         c = self._config = native_kernel.WorldConfig()
-        c.n, c.n_segments, c.n_posts, c.max_bounces = (
-            self.n,
-            len(self.segments),
-            len(self.posts),
-            ph.max_bounces,
-        )
-        c.n_capsules, c.iterations = len(caps.a), SEPARATION_PASSES
+        c.n, c.n_segments, c.n_posts = self.n, len(self.segments), len(self.posts)
+        c.max_bounces, c.n_capsules, c.iterations = ph.max_bounces, len(caps.a), SEPARATION_PASSES
         c.dt, c.robot_radius, c.ball_radius = self.dt, self.radius, ph.radius
         c.rolling_decel, c.soft_restitution = ph.rolling_decel, ph.soft_restitution
-        c.kick_reach, c.kick_speed, c.kick_cone, c.bumper_range = (
-            b.kick_reach,
-            b.kick_speed,
-            KICK_CONE,
-            BUMPER_RANGE,
-        )
+        c.kick_reach, c.kick_speed = b.kick_reach, b.kick_speed
+        c.kick_cone, c.bumper_range = KICK_CONE, BUMPER_RANGE
         # Both capsule sets come from the same obstacles: only their boxes (margins) differ.
         static = {
             "limits": [b.max_speed, b.max_turn, b.max_accel, b.max_turn_accel],
