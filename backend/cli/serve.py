@@ -58,6 +58,10 @@ def run(args: argparse.Namespace) -> int:
     if not has_users:
         print(FIRST_USER_HINT.format(host=args.host, port=args.port))
     print(f"database: {make_url(normalize_url(settings.url)).render_as_string(hide_password=True)}")
-    uvicorn.run(create_app(settings, database=db), host=args.host, port=args.port)
+    from backend.monitoring.transport import MonitoringProtocol
+
+    # The monitoring websockets need a bounded send buffer, or a slow client's backlog hides in
+    # the kernel instead of being dropped and counted (backend/monitoring/transport.py).
+    uvicorn.run(create_app(settings, database=db), host=args.host, port=args.port, ws=MonitoringProtocol)
     db.dispose()
     return 0
