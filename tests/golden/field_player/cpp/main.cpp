@@ -22,6 +22,11 @@
 //   --cycles N         stop after N cycles (default: run until SIGINT/SIGTERM or the platform ends)
 //   --param NAME=VALUE set a parameter (repeatable)
 //   --quiet            no overrun reports while running
+//   --lockstep-mates   (a simulator platform only) team messages in lock step: the links to the
+//                      mates are up before the first cycle, messages carry the simulator's cycle,
+//                      and each cycle uses exactly the mates' messages the simulator names (its
+//                      MATES line: the (robot id, cycle) of every mate on the field), waiting for
+//                      them (at most 10 s, then the program reports which and stops with 1)
 // plus the platform's own options (platform_sim.cpp: --sim HOST:PORT).
 
 // The model and its protocol come first, with the code that names their members: the system
@@ -35,6 +40,14 @@
 #include <cstring>
 
 #include "ddrt.hpp"
+
+namespace dd_platform_io {
+// Lock-step hooks of a simulator platform (platform_sim.cpp defines them). Weak, so that a robot's
+// own platform implementation links without them; they are null then.
+[[gnu::weak]] bool take_reset();                            // the simulator reset the controller
+[[gnu::weak]] unsigned long long sim_cycle();               // the simulator's cycle of this sense()
+[[gnu::weak]] int sim_mates(const std::uint32_t** pairs);  // (id, cycle) pairs named, or -1
+}  // namespace dd_platform_io
 
 namespace {
 
@@ -240,12 +253,65 @@ struct Mate {
     double seen;
 };
 
+// Connects `link` now, retrying until `deadline` (the peer may not listen yet); then non-blocking.
+bool connect_now(Link* link, double deadline) {
+    while (now_s() < deadline) {
+        addrinfo hints{};
+        hints.ai_family = AF_UNSPEC;
+        hints.ai_socktype = SOCK_STREAM;
+        addrinfo* found = nullptr;
+        if (::getaddrinfo(link->host.c_str(), link->port.c_str(), &hints, &found) == 0 && found != nullptr) {
+            int fd = ::socket(found->ai_family, found->ai_socktype, found->ai_protocol);
+            if (fd >= 0 && ::connect(fd, found->ai_addr, found->ai_addrlen) == 0) {
+                ::freeaddrinfo(found);
+                int one = 1;
+                ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+                set_nonblocking(fd);
+                link->fd = fd;
+                link->connected = true;
+                return true;
+            }
+            if (fd >= 0) ::close(fd);
+            ::freeaddrinfo(found);
+        }
+        timespec pause{0, 5000000};
+        ::nanosleep(&pause, nullptr);
+    }
+    return false;
+}
+
 // The team blackboard of this robot: the latest message of every mate that sends.
 struct Team {
     int listener = -1;
     std::vector<Peer> peers;
     std::vector<Mate> mates;  // sorted by robot id
     std::uint32_t own_id = 0;
+    // --lockstep-mates: every message of the last cycles, found by (robot id, cycle), because a
+    // mate stepped earlier in a simulator cycle may already have sent its next message.
+    bool lockstep = false;
+    std::vector<dd_protocol::Message> history;
+
+    const dd_protocol::Message* find(std::uint32_t id, std::uint32_t cycle) const {
+        for (auto it = history.rbegin(); it != history.rend(); ++it) {
+            if (it->robot_id == id && it->cycle == cycle) return &*it;
+        }
+        return nullptr;
+    }
+
+    // Waits up to `seconds` for something to read from the mates (or a new mate).
+    void wait(double seconds) {
+        std::vector<pollfd> fds;
+        if (listener >= 0) fds.push_back({listener, POLLIN, 0});
+        for (const Peer& p : peers) fds.push_back({p.fd, POLLIN, 0});
+        ::poll(fds.data(), static_cast<nfds_t>(fds.size()), static_cast<int>(seconds * 1000.0) + 1);
+    }
+
+    // Messages older than the simulator could still name are dropped.
+    void forget_before(std::uint32_t cycle) {
+        history.erase(std::remove_if(history.begin(), history.end(),
+                                     [&](const dd_protocol::Message& m) { return m.cycle < cycle; }),
+                      history.end());
+    }
 
     bool listen(const std::string& port) {
         listener = ::socket(AF_INET6, SOCK_STREAM, 0);
@@ -277,6 +343,10 @@ struct Team {
 
     void store(const dd_protocol::Message& m, double now) {
         if (m.robot_id == own_id) return;
+        if (lockstep) {
+            history.push_back(m);
+            return;
+        }
         for (Mate& mate : mates) {
             if (mate.message.robot_id == m.robot_id) {
                 mate.message = m;
@@ -330,6 +400,7 @@ struct Team {
                 ++i;
             }
         }
+        if (lockstep) return;  // the simulator names the mates on the field
         // Robots that stopped sending vanish from the mates vectors.
         mates.erase(std::remove_if(mates.begin(), mates.end(),
                                    [&](const Mate& m) { return now - m.seen > timeout; }),
@@ -347,11 +418,46 @@ void put_f64(std::uint8_t* p, double v) {
     for (int i = 0; i < 8; ++i) p[i] = static_cast<std::uint8_t>(bits >> (8 * i));
 }
 
+// --lockstep-mates: the messages the simulator names for this cycle, in robot id order, waiting
+// for those not here yet. False (reported) when one does not come.
+bool lockstep_mates(Team* team, std::vector<const dd_protocol::Message*>* present) {
+    const std::uint32_t* pairs = nullptr;
+    int n = dd_platform_io::sim_mates(&pairs);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> wanted;
+    for (int i = 0; i < n; ++i) wanted.emplace_back(pairs[2 * i], pairs[2 * i + 1]);
+    std::sort(wanted.begin(), wanted.end());
+    const unsigned long long cycle = dd_platform_io::sim_cycle();
+    // Older messages than the simulator's staleness allows are never named again.
+    team->forget_before(cycle > 1024 ? static_cast<std::uint32_t>(cycle - 1024) : 0);
+    const double deadline = now_s() + 10.0;
+    for (;;) {
+        const std::pair<std::uint32_t, std::uint32_t>* missing = nullptr;
+        for (const auto& w : wanted) {
+            if (team->find(w.first, w.second) == nullptr) {
+                missing = &w;
+                break;
+            }
+        }
+        if (missing == nullptr) break;
+        double now = now_s();
+        if (now > deadline) {
+            std::fprintf(stderr, "--lockstep-mates: cycle %llu: no message of cycle %u from mate %u within 10 s\n",
+                         cycle, missing->second, missing->first);
+            return false;
+        }
+        team->wait(deadline - now);
+        team->receive(now_s(), 0.0);
+    }
+    // Pointers last: receiving may move the history.
+    for (const auto& w : wanted) present->push_back(team->find(w.first, w.second));
+    return true;
+}
+
 int usage(const char* argv0) {
     std::fprintf(stderr,
                  "usage: %s [--id N] [--listen PORT] [--mate HOST:PORT]... [--mate-timeout S] "
                  "[--monitor HOST:PORT] [--period S] [--cycles N] [--param NAME=VALUE]... [--quiet] "
-                 "[platform options]\n",
+                 "[--lockstep-mates] [platform options]\n",
                  argv0);
     return 2;
 }
@@ -392,6 +498,7 @@ int main(int argc, char** argv) {
             if (eq == std::string::npos) return usage(argv[0]);
             params.emplace_back(spec.substr(0, eq), std::strtod(spec.c_str() + eq + 1, nullptr));
         } else if (a == "--quiet") quiet = true;
+        else if (a == "--lockstep-mates") team.lockstep = true;
         else if (a == "--help" || a == "-h") return usage(argv[0]);
         // anything else belongs to the platform
     }
@@ -403,7 +510,26 @@ int main(int argc, char** argv) {
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     std::signal(SIGPIPE, SIG_IGN);
+    if (team.lockstep && (dd_platform_io::sim_mates == nullptr || dd_platform_io::sim_cycle == nullptr)) {
+        std::fprintf(stderr, "--lockstep-mates needs a simulator platform\n");
+        return 2;
+    }
     if (!dd_platform_io::open(argc, argv)) return 1;
+    const bool paced = dd_platform_io::paced();
+    // In lock step nothing may be lost to a connection still being made: connect first.
+    if (monitoring && paced && !connect_now(&monitor, now_s() + 10.0)) {
+        std::fprintf(stderr, "cannot reach the monitor %s:%s\n", monitor.host.c_str(), monitor.port.c_str());
+        return 1;
+    }
+    if (team.lockstep) {
+        for (Link& l : mates_out) {
+            if (!connect_now(&l, now_s() + 10.0)) {
+                std::fprintf(stderr, "--lockstep-mates: cannot reach the mate %s:%s\n", l.host.c_str(),
+                             l.port.c_str());
+                return 1;
+            }
+        }
+    }
 
     static dd_model::State st;
     dd_model::dd_defaults(&st);
@@ -419,7 +545,6 @@ int main(int argc, char** argv) {
     std::array<double, dd_model::TRACE_SIZE> trace{};
     std::array<std::uint8_t, dd_protocol::SIZE> message{};
     std::vector<const dd_protocol::Message*> present;
-    const bool paced = dd_platform_io::paced();
     const long long period_ns = static_cast<long long>(period * 1e9);
     timespec next{};
     ::clock_gettime(CLOCK_MONOTONIC, &next);
@@ -430,10 +555,18 @@ int main(int argc, char** argv) {
     while (!stop_requested && (max_cycles <= 0 || static_cast<long long>(st.cycle_count) < max_cycles)) {
         if (!dd_platform_io::sense()) break;
         double start = now_s();  // after sense: a simulator's platform waits there for its frame
+        if (dd_platform_io::take_reset != nullptr && dd_platform_io::take_reset()) dd_model::dd_reset(&st);
         read_sensors(&st);
         team.receive(start, mate_timeout);
         present.clear();
-        for (const Mate& m : team.mates) present.push_back(&m.message);
+        if (team.lockstep) {
+            if (!lockstep_mates(&team, &present)) {
+                status = 1;
+                break;
+            }
+        } else {
+            for (const Mate& m : team.mates) present.push_back(&m.message);
+        }
         set_mates(&st, present.data(), present.size());
 
         dd_model::dd_step(&st);
@@ -443,6 +576,7 @@ int main(int argc, char** argv) {
         double now = now_s();
         dd_protocol::Message own{};
         own_message(&st, team.own_id, &own);
+        if (team.lockstep) own.cycle = static_cast<std::uint32_t>(dd_platform_io::sim_cycle());
         dd_protocol::encode(own, message.data(), message.size());
         for (Link& l : mates_out) l.send_frame(message.data(), message.size(), now);
         if (monitoring) {

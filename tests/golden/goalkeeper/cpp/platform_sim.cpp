@@ -31,6 +31,11 @@
 //                               robot_id: 1 value (int)
 //   robot -> sim, per cycle:  ACT <cycle> <a_1> ... <a_m>   (actuators in order: u, w, kick)
 //   sim -> robot:             BYE   (or closing the connection) ends the program.
+//   sim -> robot, optional, before a SENSE (its cycle only):
+//                             RESET                        the controller restarts (dd_reset)
+//                             MATES <id_1> <c_1> ... <id_k> <c_k>
+//                                 with --lockstep-mates: the mates on the field and the cycle
+//                                 of the message to take from each (the simulator's blackboard)
 // The simulator paces the loop: the robot waits for each SENSE and answers it with one ACT.
 // Options: --sim HOST:PORT (default 127.0.0.1:7700).
 #include "platform.hpp"
@@ -61,6 +66,24 @@ std::string inbox;
 std::vector<double> values(N_SENSOR_VALUES > 0 ? N_SENSOR_VALUES : 1, 0.0);
 double commands[N_ACTUATORS > 0 ? N_ACTUATORS : 1] = {};
 unsigned long long cycle = 0;
+bool reset_pending = false;
+bool mates_named = false;
+std::vector<std::uint32_t> mate_pairs;  // id, cycle, id, cycle, ...
+
+// "MATES id cycle ...": false when it does not parse.
+bool parse_mates(const std::string& line) {
+    mate_pairs.clear();
+    const char* p = line.c_str() + 5;
+    for (;;) {
+        char* end = nullptr;
+        unsigned long v = std::strtoul(p, &end, 10);
+        if (end == p) break;
+        mate_pairs.push_back(static_cast<std::uint32_t>(v));
+        p = end;
+    }
+    while (*p == ' ') ++p;
+    return *p == '\0' && mate_pairs.size() % 2 == 0;
+}
 
 bool send_all(const std::string& text) {
     std::size_t done = 0;
@@ -136,7 +159,21 @@ bool paced() { return true; }
 
 bool sense() {
     std::string line;
-    if (!read_line(&line)) return false;
+    mates_named = false;
+    for (;;) {
+        if (!read_line(&line)) return false;
+        if (line == "RESET") {
+            reset_pending = true;
+        } else if (line.rfind("MATES", 0) == 0) {
+            if (!parse_mates(line)) {
+                std::fprintf(stderr, "bad MATES line: %s\n", line.c_str());
+                return false;
+            }
+            mates_named = true;
+        } else {
+            break;
+        }
+    }
     if (line.rfind("SENSE ", 0) != 0) return false;  // BYE, or something this robot does not speak
     const char* p = line.c_str() + 6;
     char* end = nullptr;
@@ -168,6 +205,20 @@ bool actuate() {
 void close() {
     if (fd >= 0) ::close(fd);
     fd = -1;
+}
+
+// The lock-step hooks that main.cpp declares weak.
+bool take_reset() {
+    bool r = reset_pending;
+    reset_pending = false;
+    return r;
+}
+
+unsigned long long sim_cycle() { return cycle; }
+
+int sim_mates(const std::uint32_t** pairs) {
+    *pairs = mate_pairs.data();
+    return mates_named ? static_cast<int>(mate_pairs.size() / 2) : -1;
 }
 
 std::array<double, 8> read_ir() {
