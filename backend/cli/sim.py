@@ -1,9 +1,10 @@
-"""`dd-designer sim SCENARIO [--seconds S] [--seed N] [--controller python|cpp] [--trace FILE] [--json]
-[--stream URL [--token T] [--speed X]]`.
+"""`dd-designer sim SCENARIO [--seconds S] [--seed N] [--controller python|cpp] [--robot-process]
+[--trace FILE] [--json] [--stream URL [--token T] [--speed X]]`.
 
 Runs a scenario headless and prints its metrics; with `--stream` it also pushes its monitoring
 stream to a service's ingest endpoint (`ws://HOST:PORT/ws/ingest/NAME`), so that the dashboard
-shows a run the service did not start. Exit 0 after a complete run, 1 when a controller
+shows a run the service did not start. With `--robot-process` every robot is the generated C++
+robot program in its own process, in lock step with the simulator (`sim.robot_process`). Exit 0 after a complete run, 1 when a controller
 faulted (the robot, the cycle and the state are named, the trace so far is saved), 2 when the
 scenario or one of its models cannot be used (the file and the field are named).
 """
@@ -26,6 +27,11 @@ def register(subparsers) -> None:
     p.add_argument("--seconds", type=float, help="simulated time (overrides the scenario)")
     p.add_argument("--seed", type=int, help="random seed (overrides the scenario)")
     p.add_argument("--controller", choices=["python", "cpp"], help="controller target for every team")
+    p.add_argument(
+        "--robot-process",
+        action="store_true",
+        help="run every robot as the generated C++ robot program in its own process (TCP, lock step)",
+    )
     p.add_argument("--trace", metavar="FILE", help="write the trace (.npz) to FILE")
     p.add_argument("--json", action="store_true", help="print the metrics as JSON")
     p.add_argument(
@@ -38,21 +44,53 @@ def register(subparsers) -> None:
     p.set_defaults(func=run)
 
 
-def prepare(name: str, seconds=None, seed=None, controller=None, trace=None) -> Engine:
-    """The engine of a scenario file with command-line overrides; `ScenarioError` when unusable."""
+def prepare(name: str, seconds=None, seed=None, controller=None, trace=None, fleet=None) -> Engine:
+    """The engine of a scenario file with command-line overrides; `ScenarioError` when unusable.
+
+    With `fleet` (the class `sim.robot_process.RobotFleet`) the controllers are robot processes,
+    which the caller ends with `close()` on each of `engine.controllers`."""
     path = scenario_path(name)
     overrides = {k: v for k, v in (("seconds", seconds), ("seed", seed)) if v is not None}
     scenario, field = load_scenario(path, overrides)
+    if fleet is not None:
+        robots = fleet(scenario, path)
+        try:
+            return robots.engine(field, trace_path=trace)
+        except BaseException:
+            robots.close()
+            raise
     factory = controller_factory(scenario, path, controller)
     return Engine(scenario, field, factory, trace_path=trace)
 
 
 def run(args) -> int:
+    fleet = None
+    if getattr(args, "robot_process", False):
+        if args.controller == "python":
+            print(
+                "error: --robot-process runs the C++ robot program, not --controller python", file=sys.stderr
+            )
+            return 2
+        from sim.robot_process import RobotFleet, RobotProcessError
+
+        fleet = RobotFleet
     try:
-        engine = prepare(args.scenario, args.seconds, args.seed, args.controller, args.trace)
+        engine = prepare(args.scenario, args.seconds, args.seed, args.controller, args.trace, fleet)
     except ScenarioError as error:
         print(error, file=sys.stderr)
         return 2
+    except RobotProcessError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 1
+    try:
+        return _run(args, engine)
+    finally:
+        if fleet is not None:  # also on Ctrl-C: no robot process outlives the command
+            for robot in engine.controllers:
+                robot.close()
+
+
+def _run(args, engine: Engine) -> int:
     bar = progress_bar() if sys.stderr.isatty() else None
     if args.stream:
         result = stream(engine, args.stream, args.token or os.environ.get("DD_TOKEN"), args.speed, bar)

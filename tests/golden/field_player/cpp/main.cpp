@@ -26,7 +26,8 @@
 //                      mates are up before the first cycle, messages carry the simulator's cycle,
 //                      and each cycle uses exactly the mates' messages the simulator names (its
 //                      MATES line: the (robot id, cycle) of every mate on the field), waiting for
-//                      them (at most 10 s, then the program reports which and stops with 1)
+//                      them (at most --mate-timeout, then the program reports which and stops
+//                      with 1)
 // plus the platform's own options (platform_sim.cpp: --sim HOST:PORT).
 
 // The model and its protocol come first, with the code that names their members: the system
@@ -420,7 +421,7 @@ void put_f64(std::uint8_t* p, double v) {
 
 // --lockstep-mates: the messages the simulator names for this cycle, in robot id order, waiting
 // for those not here yet. False (reported) when one does not come.
-bool lockstep_mates(Team* team, std::vector<const dd_protocol::Message*>* present) {
+bool lockstep_mates(Team* team, double timeout, std::vector<const dd_protocol::Message*>* present) {
     const std::uint32_t* pairs = nullptr;
     int n = dd_platform_io::sim_mates(&pairs);
     std::vector<std::pair<std::uint32_t, std::uint32_t>> wanted;
@@ -429,7 +430,7 @@ bool lockstep_mates(Team* team, std::vector<const dd_protocol::Message*>* presen
     const unsigned long long cycle = dd_platform_io::sim_cycle();
     // Older messages than the simulator's staleness allows are never named again.
     team->forget_before(cycle > 1024 ? static_cast<std::uint32_t>(cycle - 1024) : 0);
-    const double deadline = now_s() + 10.0;
+    const double deadline = now_s() + timeout;
     for (;;) {
         const std::pair<std::uint32_t, std::uint32_t>* missing = nullptr;
         for (const auto& w : wanted) {
@@ -441,8 +442,8 @@ bool lockstep_mates(Team* team, std::vector<const dd_protocol::Message*>* presen
         if (missing == nullptr) break;
         double now = now_s();
         if (now > deadline) {
-            std::fprintf(stderr, "--lockstep-mates: cycle %llu: no message of cycle %u from mate %u within 10 s\n",
-                         cycle, missing->second, missing->first);
+            std::fprintf(stderr, "--lockstep-mates: cycle %llu: no message of cycle %u from mate %u within %g s\n",
+                         cycle, missing->second, missing->first, timeout);
             return false;
         }
         team->wait(deadline - now);
@@ -560,7 +561,7 @@ int main(int argc, char** argv) {
         team.receive(start, mate_timeout);
         present.clear();
         if (team.lockstep) {
-            if (!lockstep_mates(&team, &present)) {
+            if (!lockstep_mates(&team, mate_timeout, &present)) {
                 status = 1;
                 break;
             }

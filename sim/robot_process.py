@@ -1,0 +1,335 @@
+"""Software in the loop: every robot runs as the generated C++ robot program in its own process.
+
+`RobotFleet(scenario, scenario_file)` checks the models as `controller: cpp` would (so that a run
+with `--robot-process` and one in-process fail the same way), builds each model's robot program
+once (`codegen.compile.build_program`, cached) and gives the engine a factory whose controllers
+are `RobotProcess` adapters: one OS process each (main.cpp with platform_sim.cpp), driven over
+TCP on loopback in lock step (SENSE out, ACT back), with its trace read from its monitoring
+stream (--monitor). Robots of one model in one team send each other their team messages over
+real TCP (--listen/--mate); with --lockstep-mates the simulator names, per cycle, which mate's
+message of which cycle each robot takes: exactly what the in-process blackboard delivers.
+
+    fleet = RobotFleet(scenario, path)
+    try:
+        engine = fleet.engine(field, trace_path=None)
+        engine.run()
+    finally:
+        fleet.close()   # BYE, then terminate, then kill: no process outlives the fleet
+"""
+
+from __future__ import annotations
+
+import contextlib
+import socket
+import struct
+import subprocess
+import tempfile
+from pathlib import Path
+from typing import Any
+
+from codegen.compile import CompileError, build_program
+from sim.controllers import controller_factory
+from sim.document import ScenarioError
+from sim.engine import Engine
+from sim.field import Field
+from sim.scenario import Scenario, TeamEntry
+
+TIMEOUT = 20.0  # seconds for any answer of a robot program (a compile runs before, not during)
+# How long a robot program waits for a mate's message the simulator named. It was sent before the
+# simulator went on to this robot, so on loopback it is there at once; the bound catches a bug.
+LOCKSTEP_WAIT = 10.0
+_FRAME_HEAD = struct.Struct("<4sIII")
+
+
+class RobotProcessError(Exception):
+    """A robot program died or broke the protocol; names the robot, the cycle and its stderr."""
+
+    def __init__(self, robot: str, cycle: int | None, what: str, stderr: str = ""):
+        at = f" at cycle {cycle}" if cycle is not None else ""
+        tail = f"\n--- its stderr (last lines) ---\n{stderr}" if stderr.strip() else ""
+        super().__init__(f"robot program of {robot}{at}: {what}{tail}")
+        self.robot, self.cycle, self.what, self.stderr = robot, cycle, what, stderr
+
+
+def _free_port() -> int:
+    # The robot binds it itself a moment later; SO_REUSEADDR there, and a clash is reported.
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _listener() -> socket.socket:
+    s = socket.socket()
+    s.bind(("127.0.0.1", 0))
+    s.listen(1)
+    return s
+
+
+class RobotProcess:
+    """One robot program behind the engine's `Controller` seam."""
+
+    def __init__(self, fleet: RobotFleet, name: str, team: int, index: int, reference: Any, argv: list[str]):
+        self.fleet, self.name, self.team, self.index = fleet, name, team, index
+        cls = type(reference)
+        self.monitor = reference.monitor
+        self.program = cls._program
+        self.sensors = cls.SENSORS
+        self.actuators = cls.ACTUATORS
+        self.width = cls.TRACE_SIZE
+        spans = {s.name: (s.offset, s.type.size) for s in self.program.trace_layout()}
+        self._public = [(n, spans[n][0]) for n in cls.PUBLIC]
+        self._values = reference.trace()  # the reset state, until the first frame
+        self._reset_pending = False
+        self._sim, self._mon = _listener(), _listener()
+        self._stderr = tempfile.TemporaryFile()  # noqa: SIM115 (closed in close())
+        argv = [*argv, "--sim", f"127.0.0.1:{self._sim.getsockname()[1]}"]
+        argv += ["--monitor", f"127.0.0.1:{self._mon.getsockname()[1]}", "--quiet"]
+        self.proc = subprocess.Popen(
+            argv, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=self._stderr
+        )
+        self._link: socket.socket | None = None
+        self._reader = None
+        self._monitor_link: socket.socket | None = None
+        self._monitor_reader = None
+
+    # --- the link -----------------------------------------------------------------------------
+
+    def connect(self) -> None:
+        """Accepts the robot's simulator and monitor connections and checks its HELLO."""
+        link = self._accept(self._sim, "connect to the simulator")
+        self._link, self._reader = link, link.makefile("rb")
+        hello = self._line(None).split()
+        n_values = sum(s.type.size for s in self.program.trace_layout() if s.name in set(self.sensors))
+        want = ["HELLO", self.program.name, self.program.revision, str(n_values), str(len(self.actuators))]
+        if hello != want:
+            raise self._error(None, f"said {' '.join(hello)!r}, expected {' '.join(want)!r}")
+        self._monitor_link = self._accept(self._mon, "connect to the monitor")
+        self._monitor_reader = self._monitor_link.makefile("rb")
+
+    def _accept(self, listener: socket.socket, what: str) -> socket.socket:
+        listener.settimeout(0.1)
+        for _ in range(int(TIMEOUT / 0.1)):
+            try:
+                conn, _ = listener.accept()
+            except TimeoutError:
+                if self.proc.poll() is not None:
+                    raise self._error(
+                        None, f"exited with {self.proc.returncode} before it could {what}"
+                    ) from None
+                continue
+            conn.settimeout(TIMEOUT)
+            conn.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+            return conn
+        raise self._error(None, f"did not {what} within {TIMEOUT:.0f} s")
+
+    def _line(self, cycle: int | None) -> str:
+        try:
+            line = self._reader.readline()
+        except OSError as exc:
+            raise self._error(cycle, f"no answer ({exc})") from None
+        if not line.endswith(b"\n"):
+            raise self._error(cycle, self._gone())
+        return line.decode()
+
+    def _gone(self) -> str:
+        try:
+            code = self.proc.wait(timeout=2.0)
+        except subprocess.TimeoutExpired:
+            return "closed its connection"
+        return f"exited with {code}"
+
+    def stderr_tail(self, lines: int = 15) -> str:
+        self._stderr.seek(0)
+        text = self._stderr.read().decode(errors="replace")
+        return "\n".join(text.splitlines()[-lines:])
+
+    def _error(self, cycle: int | None, what: str) -> RobotProcessError:
+        return RobotProcessError(self.name, cycle, what, self.stderr_tail())
+
+    # --- the Controller seam ------------------------------------------------------------------
+
+    def reset(self) -> None:
+        self._reset_pending = True  # sent with the next SENSE, as the next step sees it in-process
+
+    def step(self, sensors, mates) -> dict[str, float]:
+        k = self.fleet.cycle
+        parts = []
+        if self._reset_pending:
+            parts.append("RESET\n")
+            self._reset_pending = False
+        parts.append(self.fleet.mates_line(self.team, self.index, self.program))
+        values = []
+        for name in self.sensors:
+            if name not in sensors:
+                raise self._error(k, f"the simulator gives no sensor {name!r}")
+            value = sensors[name]
+            values.append(repr(float(value)) if not isinstance(value, list | tuple) else _flat_text(value))
+        parts.append(f"SENSE {k} {' '.join(values)}\n")
+        try:
+            self._link.sendall("".join(parts).encode())
+        except OSError as exc:
+            raise self._error(k, f"cannot send ({exc}); {self._gone()}") from None
+        reply = self._line(k).split()
+        if reply[:2] != ["ACT", str(k)] or len(reply) != 2 + len(self.actuators):
+            raise self._error(k, f"answered {' '.join(reply)[:200]!r} to SENSE {k}")
+        self._read_frame(k)
+        return {name: float(v) for name, v in zip(self.actuators, reply[2:], strict=True)}
+
+    def _read_frame(self, k: int) -> None:
+        size = 16 + 8 * self.width
+        try:
+            frame = self._monitor_reader.read(size)
+        except OSError as exc:
+            raise self._error(k, f"monitoring stream: {exc}") from None
+        if len(frame) != size:
+            raise self._error(k, f"monitoring stream ended; {self._gone()}")
+        magic, version, _, n = _FRAME_HEAD.unpack_from(frame)
+        if magic != b"DDMN" or version != 1 or n != self.width:
+            raise self._error(k, f"monitoring frame {magic!r} version {version} with {n} values")
+        self._values = list(struct.unpack_from(f"<{n}d", frame, 16))
+
+    def public(self) -> dict[str, float]:
+        return {name: self._values[offset] for name, offset in self._public}
+
+    def trace(self) -> list[float]:
+        return self._values
+
+    def close(self) -> None:
+        """BYE, then SIGTERM after a second, then SIGKILL: the process is gone when this returns."""
+        if self._link is not None:
+            with contextlib.suppress(OSError):
+                self._link.sendall(b"BYE\n")
+        try:
+            self.proc.wait(timeout=1.0)
+        except subprocess.TimeoutExpired:
+            self.proc.terminate()
+            try:
+                self.proc.wait(timeout=1.0)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait()
+        for f in (
+            self._reader,
+            self._monitor_reader,
+            self._link,
+            self._monitor_link,
+            self._sim,
+            self._mon,
+            self._stderr,
+        ):
+            if f is not None:
+                f.close()
+
+
+def _flat_text(value) -> str:
+    out = []
+    for v in value:
+        out.append(_flat_text(v) if isinstance(v, list | tuple) else repr(float(v)))
+    return " ".join(out)
+
+
+class RobotFleet:
+    """The robot programs of a scenario; `factory` is the engine's controller factory."""
+
+    def __init__(self, scenario: Scenario, scenario_file: str | Path | None = None):
+        self.scenario = scenario
+        self.where = scenario_file or "<scenario>"
+        # The ctypes controllers check the models exactly like `controller: cpp` and give each
+        # robot's program, parameters, monitor and reset state.
+        self._reference = controller_factory(scenario, scenario_file, "cpp")
+        self.robots: list[RobotProcess] = []
+        self._by_slot: dict[tuple[int, int], RobotProcess] = {}
+        self._ports: dict[int, list[int]] = {}
+        self._engine: Engine | None = None
+        _check_protocols(scenario, self.where, self._reference)
+
+    @property
+    def cycle(self) -> int:
+        return self._engine.cycle
+
+    def engine(self, field: Field, trace_path: str | Path | None = None) -> Engine:
+        """The scenario's engine with every robot in its own process, all connected."""
+        engine = Engine(self.scenario, field, self.factory, trace_path=trace_path)
+        self._engine = engine
+        for robot in self.robots:
+            robot.connect()
+        return engine
+
+    def factory(self, team: TeamEntry, index: int) -> RobotProcess:
+        t = self.scenario.teams.index(team)
+        reference = self._reference(team, index)
+        program = type(reference)._program
+        try:
+            exe = build_program(program).path
+        except CompileError as error:
+            raise ScenarioError(
+                self.where, [(f"teams[{t}]", f"the robot program of {program.name} did not compile: {error}")]
+            ) from None
+        ports = self._ports.setdefault(t, [_free_port() for _ in team.robots])
+        argv = [str(exe), "--id", str(index)]
+        known = {p.name for p in program.parameters}
+        for k, v in team.parameters.items():
+            if k in known:  # as controller_factory applies them; repr: exact through strtod
+                argv += ["--param", f"{k}={float(v)!r}"]
+        if program.public:
+            argv += ["--listen", str(ports[index]), "--lockstep-mates", "--mate-timeout", str(LOCKSTEP_WAIT)]
+            for j, _ in enumerate(team.robots):
+                if j != index and self._same_model(team, j, program):
+                    argv += ["--mate", f"127.0.0.1:{ports[j]}"]
+        name = f"{team.name} robot {index} ({program.name})"
+        robot = RobotProcess(self, name, t, index, reference, argv)
+        self.robots.append(robot)
+        self._by_slot[t, index] = robot
+        return robot
+
+    def _same_model(self, team: TeamEntry, j: int, program) -> bool:
+        other = type(self._reference(team, j))._program
+        return other.name == program.name and other.revision == program.revision
+
+    def mates_line(self, t: int, index: int, program) -> str:
+        """Which mate's message of which cycle robot `index` takes now: the blackboard's choice
+        (`TeamBlackboard.mates`), restricted to the mates that speak its protocol."""
+        if not program.public:
+            return ""
+        board = self._engine.blackboards[t]
+        k = self._engine.cycle
+        pairs = []
+        # The blackboard keeps, per receiver, the latest (arrival cycle, values) of each sender.
+        for sender, (arrival, _) in sorted(board._inbox[index].items()):
+            if k - arrival >= board.stale_cycles or not board.present[sender]:
+                continue
+            robot = self._by_slot.get((t, sender))
+            if robot is not None and robot.program.revision == program.revision:
+                pairs.append(f" {sender} {arrival - board.delay}")
+        return "MATES" + "".join(pairs) + "\n"
+
+    def close(self) -> None:
+        for robot in self.robots:
+            robot.close()
+        self.robots.clear()
+
+
+def _check_protocols(scenario: Scenario, where, reference) -> None:
+    """Robots of a team exchange messages only with robots of their own model (the protocol is
+    per model); the in-process blackboard would also hand a robot the values of a mate of
+    another model that has a public state of the same name, which a robot program cannot get."""
+    for t, team in enumerate(scenario.teams):
+        programs = {}
+        for i, _ in enumerate(team.robots):
+            p = type(reference(team, i))._program
+            programs[p.revision] = p
+        seen: dict[str, str] = {}
+        for p in programs.values():
+            for s in p.public:
+                if s.name in seen and seen[s.name] != p.revision:
+                    raise ScenarioError(
+                        where,
+                        [
+                            (
+                                f"teams[{t}]",
+                                f"models of this team share the public state {s.name!r}: "
+                                "robot processes only talk to robots of their own model",
+                            )
+                        ],
+                    )
+                seen[s.name] = p.revision
