@@ -163,7 +163,7 @@ class RobotProcess:
             if name not in sensors:
                 raise self._error(k, f"the simulator gives no sensor {name!r}")
             value = sensors[name]
-            values.append(repr(float(value)) if not isinstance(value, list | tuple) else _flat_text(value))
+            values.append(_text(value))
         parts.append(f"SENSE {k} {' '.join(values)}\n")
         try:
             self._link.sendall("".join(parts).encode())
@@ -221,11 +221,11 @@ class RobotProcess:
                 f.close()
 
 
-def _flat_text(value) -> str:
-    out = []
-    for v in value:
-        out.append(_flat_text(v) if isinstance(v, list | tuple) else repr(float(v)))
-    return " ".join(out)
+def _text(value) -> str:
+    """A sensor value as SENSE numbers, arrays row-major; repr is exact through strtod."""
+    if hasattr(value, "__len__"):  # lists, tuples, numpy arrays
+        return " ".join(_text(v) for v in value)
+    return repr(float(value))
 
 
 class RobotFleet:
@@ -241,7 +241,13 @@ class RobotFleet:
         self._by_slot: dict[tuple[int, int], RobotProcess] = {}
         self._ports: dict[int, list[int]] = {}
         self._engine: Engine | None = None
-        _check_protocols(scenario, self.where, self._reference)
+        # The program of every robot, by (team index, robot index).
+        self._programs = {
+            (t, i): type(self._reference(entry, i))._program
+            for t, entry in enumerate(scenario.teams)
+            for i, _ in enumerate(entry.robots)
+        }
+        _check_protocols(scenario, self.where, self._programs)
 
     @property
     def cycle(self) -> int:
@@ -274,17 +280,13 @@ class RobotFleet:
         if program.public:
             argv += ["--listen", str(ports[index]), "--lockstep-mates", "--mate-timeout", str(LOCKSTEP_WAIT)]
             for j, _ in enumerate(team.robots):
-                if j != index and self._same_model(team, j, program):
+                if j != index and self._programs[t, j].revision == program.revision:
                     argv += ["--mate", f"127.0.0.1:{ports[j]}"]
         name = f"{team.name} robot {index} ({program.name})"
         robot = RobotProcess(self, name, t, index, reference, argv)
         self.robots.append(robot)
         self._by_slot[t, index] = robot
         return robot
-
-    def _same_model(self, team: TeamEntry, j: int, program) -> bool:
-        other = type(self._reference(team, j))._program
-        return other.name == program.name and other.revision == program.revision
 
     def mates_line(self, t: int, index: int, program) -> str:
         """Which mate's message of which cycle robot `index` takes now: the blackboard's choice
@@ -309,19 +311,15 @@ class RobotFleet:
         self.robots.clear()
 
 
-def _check_protocols(scenario: Scenario, where, reference) -> None:
+def _check_protocols(scenario: Scenario, where, programs: dict) -> None:
     """Robots of a team exchange messages only with robots of their own model (the protocol is
     per model); the in-process blackboard would also hand a robot the values of a mate of
     another model that has a public state of the same name, which a robot program cannot get."""
-    for t, team in enumerate(scenario.teams):
-        programs = {}
-        for i, _ in enumerate(team.robots):
-            p = type(reference(team, i))._program
-            programs[p.revision] = p
+    for t, _ in enumerate(scenario.teams):
         seen: dict[str, str] = {}
-        for p in programs.values():
+        for p in {p.revision: p for (team, _), p in programs.items() if team == t}.values():
             for s in p.public:
-                if s.name in seen and seen[s.name] != p.revision:
+                if seen.setdefault(s.name, p.revision) != p.revision:
                     raise ScenarioError(
                         where,
                         [
@@ -332,4 +330,3 @@ def _check_protocols(scenario: Scenario, where, reference) -> None:
                             )
                         ],
                     )
-                seen[s.name] = p.revision

@@ -4,6 +4,8 @@ from the monitoring streams; the same trace as the in-process run with `controll
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -197,3 +199,15 @@ def test_cli_robot_process_and_ctrl_c_leave_no_process(tmp_path, monkeypatch, ca
     monkeypatch.setattr(Engine, "step", interrupted)
     assert main(["sim", "match-4v4", "--seconds", "2", "--robot-process"]) == 130  # Ctrl-C
     assert len(started) == 8 and all(r.proc.poll() is not None for r in started)
+
+
+def test_two_models_sharing_a_public_state_in_one_team_are_refused(tmp_path):
+    from sim.document import ScenarioError
+
+    source = (Path(__file__).resolve().parents[2] / "examples" / "field_player.yaml").read_text()
+    other = tmp_path / "other_player.yaml"
+    other.write_text(source.replace("name: field_player", "name: other_player", 1))
+    players = [[-1.0, 0.0, 0.0], {"pose": [-2.0, 1.0, 0.0], "model": str(other)}]
+    scenario, _ = make_scenario([team("blue", players, model="examples/field_player.yaml")])
+    with pytest.raises(ScenarioError, match=r"teams\[0\].*share the public state 'ball_distance'"):
+        RobotFleet(scenario)
