@@ -241,6 +241,7 @@ class RobotFleet:
         self._by_slot: dict[tuple[int, int], RobotProcess] = {}
         self._ports: dict[int, list[int]] = {}
         self._engine: Engine | None = None
+        self._executables: dict[str, Path] = {}  # by model revision: each built once
         # The program of every robot, by (team index, robot index).
         self._programs = {
             (t, i): type(self._reference(entry, i))._program
@@ -266,7 +267,7 @@ class RobotFleet:
         reference = self._reference(team, index)
         program = type(reference)._program
         try:
-            exe = build_program(program).path
+            exe = self._executables.get(program.revision) or build_program(program).path
         except CompileError as error:
             raise ScenarioError(
                 self.where, [(f"teams[{t}]", f"the robot program of {program.name} did not compile: {error}")]
@@ -278,10 +279,12 @@ class RobotFleet:
             if k in known:  # as controller_factory applies them; repr: exact through strtod
                 argv += ["--param", f"{k}={float(v)!r}"]
         if program.public:
-            argv += ["--listen", str(ports[index]), "--lockstep-mates", "--mate-timeout", str(LOCKSTEP_WAIT)]
+            argv += ["--listen", f"127.0.0.1:{ports[index]}", "--lockstep-mates"]
+            argv += ["--mate-timeout", str(LOCKSTEP_WAIT)]
             for j, _ in enumerate(team.robots):
                 if j != index and self._programs[t, j].revision == program.revision:
                     argv += ["--mate", f"127.0.0.1:{ports[j]}"]
+        self._executables[program.revision] = exe
         name = f"{team.name} robot {index} ({program.name})"
         robot = RobotProcess(self, name, t, index, reference, argv)
         self.robots.append(robot)

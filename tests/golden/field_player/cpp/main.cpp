@@ -13,7 +13,8 @@
 //
 // Options:
 //   --id N             this robot's id in its team (default 0)
-//   --listen PORT      receive the mates' messages (dd_protocol) on this TCP port
+//   --listen [HOST:]PORT  receive the mates' messages (dd_protocol) on this TCP port (on every
+//                      interface, or only on HOST, e.g. 127.0.0.1)
 //   --mate HOST:PORT   send this robot's messages there (repeatable)
 //   --mate-timeout S   a mate whose last message is older than this vanishes (default 0.5)
 //   --monitor HOST:PORT  stream the trace there: per cycle "DDMN", version 1, cycle, n (uint32,
@@ -314,7 +315,10 @@ struct Team {
                       history.end());
     }
 
-    bool listen(const std::string& port) {
+    bool listen(const std::string& spec) {
+        std::string host, port;
+        if (split_host_port(spec, &host, &port)) return listen_on(host, port);
+        port = spec;
         listener = ::socket(AF_INET6, SOCK_STREAM, 0);
         bool v6 = listener >= 0;
         if (!v6) listener = ::socket(AF_INET, SOCK_STREAM, 0);
@@ -340,6 +344,25 @@ struct Team {
         if (rc != 0 || ::listen(listener, 16) != 0) return false;
         set_nonblocking(listener);
         return true;
+    }
+
+    bool listen_on(const std::string& host, const std::string& port) {
+        addrinfo hints{};
+        hints.ai_family = AF_UNSPEC;
+        hints.ai_socktype = SOCK_STREAM;
+        hints.ai_flags = AI_PASSIVE;
+        addrinfo* found = nullptr;
+        if (::getaddrinfo(host.c_str(), port.c_str(), &hints, &found) != 0 || found == nullptr) return false;
+        listener = ::socket(found->ai_family, found->ai_socktype, found->ai_protocol);
+        bool ok = listener >= 0;
+        if (ok) {
+            int one = 1;
+            ::setsockopt(listener, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+            ok = ::bind(listener, found->ai_addr, found->ai_addrlen) == 0 && ::listen(listener, 16) == 0;
+        }
+        ::freeaddrinfo(found);
+        if (ok) set_nonblocking(listener);
+        return ok;
     }
 
     void store(const dd_protocol::Message& m, double now) {
@@ -456,7 +479,7 @@ bool lockstep_mates(Team* team, double timeout, std::vector<const dd_protocol::M
 
 int usage(const char* argv0) {
     std::fprintf(stderr,
-                 "usage: %s [--id N] [--listen PORT] [--mate HOST:PORT]... [--mate-timeout S] "
+                 "usage: %s [--id N] [--listen [HOST:]PORT] [--mate HOST:PORT]... [--mate-timeout S] "
                  "[--monitor HOST:PORT] [--period S] [--cycles N] [--param NAME=VALUE]... [--quiet] "
                  "[--lockstep-mates] [platform options]\n",
                  argv0);
@@ -505,7 +528,7 @@ int main(int argc, char** argv) {
     }
     if (!(period > 0.0)) return usage(argv[0]);
     if (!listen_port.empty() && !team.listen(listen_port)) {
-        std::fprintf(stderr, "cannot listen on port %s: %s\n", listen_port.c_str(), std::strerror(errno));
+        std::fprintf(stderr, "cannot listen on %s: %s\n", listen_port.c_str(), std::strerror(errno));
         return 1;
     }
     std::signal(SIGINT, on_signal);
