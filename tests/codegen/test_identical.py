@@ -148,18 +148,22 @@ def _try_build(program) -> str | None:
     return None
 
 
-def test_int_parameter_beyond_32_bits_saturates_in_both():
+def test_int_parameter_beyond_32_bits_is_refused_and_saturates_when_set():
+    from codegen.cpp_controller import load_cpp_controller
     from tests.codegen.models import base
 
     doc = base()
     doc["parameters"]["N"] = 10_000_000_000
+    assert "E027" in {d.code for d in check_document(doc).diagnostics}
+    doc["parameters"]["N"] = 3
     doc["processors"][3]["code"] = "t = s * 1e-12 * float(N) + float(N + 1);"
     result = check_document(doc)
     assert result.ok
-    python = load_controller(result.program)()
-    assert python.params["N"] == 2**31 - 1
-    report = verify(result.program, cycles=50, seed=2)
-    assert report.ok, describe(report)
+    python, cpp = load_controller(result.program)(), load_cpp_controller(result.program)()
+    for controller in (python, cpp):
+        controller.set_param("N", 10_000_000_000)  # set at run time: saturates as int(x) does
+    assert python.params["N"] == cpp.params["N"] == 2**31 - 1
+    assert python.step({"ball_dist": 1.0}) == cpp.step({"ball_dist": 1.0})
 
 
 def test_bool_and_int_mates_reductions_agree():
