@@ -63,14 +63,19 @@ class TeamBlackboard:
                 if self.present[r]:
                     self._inbox[r][sender] = (arrival, values)
 
+    def heard(self, receiver: int, cycle: int) -> list[tuple[int, int, dict[str, float]]]:
+        """What `receiver` knows of its mates at `cycle`: (sender, the cycle the message was sent,
+        its values) for every mate present whose latest message is not stale, in mate order."""
+        out = []
+        for sender, (arrival, values) in sorted(self._inbox[receiver].items()):
+            if cycle - arrival < self.stale_cycles and self.present[sender]:
+                out.append((sender, arrival - self.delay, values))
+        return out
+
     def mates(self, receiver: int, cycle: int) -> dict[str, list[float]]:
         """The dynamic vectors of `receiver`: per public state, the values of its mates in mate order."""
         vectors: dict[str, list[float]] = {name: [] for name in self.names}
-        inbox = self._inbox[receiver]
-        for sender in sorted(inbox):
-            arrival, values = inbox[sender]
-            if cycle - arrival >= self.stale_cycles or not self.present[sender]:
-                continue
+        for _, _, values in self.heard(receiver, cycle):
             for name, value in values.items():
                 vectors[name].append(value)
         return vectors

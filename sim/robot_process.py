@@ -299,13 +299,10 @@ class RobotFleet:
         board = self._engine.blackboards[t]
         k = self._engine.cycle
         pairs = []
-        # The blackboard keeps, per receiver, the latest (arrival cycle, values) of each sender.
-        for sender, (arrival, _) in sorted(board._inbox[index].items()):
-            if k - arrival >= board.stale_cycles or not board.present[sender]:
-                continue
+        for sender, sent, _ in board.heard(index, k):
             robot = self._by_slot.get((t, sender))
             if robot is not None and robot.program.revision == program.revision:
-                pairs.append(f" {sender} {arrival - board.delay}")
+                pairs.append(f" {sender} {sent}")
         return "MATES" + "".join(pairs) + "\n"
 
     def close(self) -> None:
