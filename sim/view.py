@@ -212,8 +212,12 @@ class TeamScene:
 
     def describe(self, frame: Frame, j: int) -> str:
         """Markdown: the activations of robot j."""
-        rows = [f"- **{name}** {frame.states[j, offset]:.3f}" for name, offset in self.slots[j]]
+        rows = [f"- **{name}** {_shown(frame.states[j, offset])}" for name, offset in self.slots[j]]
         return "\n".join(rows) or "_no activations in this robot's monitor_"
+
+
+def _shown(value: float) -> str:
+    return f"{value:.3f}" if math.isfinite(value) else "-"
 
 
 class _View:
@@ -306,7 +310,13 @@ class LiveView(_View):
     def frame(self) -> Frame:
         e, w = self.engine, self.engine.world
         k = e.writer.count - 1
-        states = e.writer.states[k] if k >= 0 else np.full(e.writer.states.shape[1:], np.nan)
+        if k >= 0:
+            states = e.writer.states[k]
+        else:  # nothing recorded yet: the states as the controllers start (their reset values)
+            states = np.full(e.writer.states.shape[1:], np.nan)
+            for j, controller in enumerate(e.controllers):
+                row = np.asarray(controller.trace(), dtype=np.float64)[: states.shape[1]]
+                states[j, : len(row)] = row
         return Frame(
             e.cycle * e.dt, w.pose.copy(), w.ball.copy(), w.active.copy(), states, dict(e.referee.score)
         )
