@@ -3,6 +3,11 @@
 `load_cpp_controller(program)` compiles the model once (cached) and returns a class with the same
 interface as the generated Python `Controller`: `(params)`, `reset()`, `step(sensors, mates)`,
 `get`/`set`, `set_param`/`params`, `public()`, `trace()`, `MONITOR`, `cycle_count`.
+
+For the simulator it also offers the engine's fast protocol (docs/simulator.md, Controllers):
+`INPUT_LAYOUT` (the sensors as one flat float64 row), `step_at(address, mates)` (a cycle from a
+row of packed sensor values at a memory address, giving (u, w, kick)) and `trace_at(address)`
+(the trace written straight into the trace recorder's row): no Python work per sensor value.
 """
 
 from __future__ import annotations
@@ -97,6 +102,8 @@ class CppController:
         self._counts = (ctypes.c_int * max(1, len(self.PUBLIC)))()
         self._public = (_D * max(1, len(self.PUBLIC)))()
         self._get_sensors()
+        self._mirror_stale = False  # True after step_at: _sensors no longer mirrors the model
+        self._addresses = tuple(ctypes.addressof(b) for b in (self._mates, self._counts, self._act))
         for name, value in (params or {}).items():
             self.set_param(name, value)
 
@@ -109,6 +116,7 @@ class CppController:
     def reset(self) -> None:
         self._lib.ddc_reset(self._h)
         self._get_sensors()
+        self._mirror_stale = False
 
     def _get_sensors(self) -> None:
         # The sensor buffer mirrors the model's sensors, so that a missing sensor keeps its value.
@@ -129,6 +137,9 @@ class CppController:
             raise ValueError(f"cannot set slot {slot}")
 
     def step(self, sensors: Mapping, mates: Mapping | None = None) -> dict[str, float]:
+        if self._mirror_stale:
+            self._get_sensors()
+            self._mirror_stale = False
         buf, spans = self._sensors, self._SENSOR_SPANS
         for name, value in sensors.items():
             span = spans.get(name)
@@ -142,6 +153,12 @@ class CppController:
                 if len(flat) != size:
                     flat = (flat + [0.0] * size)[:size]
                 buf[offset : offset + size] = flat
+        self._put_mates(mates)
+        self._lib.ddc_cycle(self._h, buf, self._mates, self._counts, self._act)
+        act = self._act
+        return {name: act[i] for i, name in enumerate(self.ACTUATORS)}
+
+    def _put_mates(self, mates: Mapping | None) -> None:
         counts = self._counts
         if mates is None:
             for i in range(len(self.PUBLIC)):
@@ -152,9 +169,23 @@ class CppController:
                 values = list(mates.get(name) or ())[:team]
                 counts[i] = len(values)
                 mbuf[i * team : i * team + len(values)] = values
-        self._lib.ddc_cycle(self._h, buf, self._mates, counts, self._act)
+
+    def step_at(self, inputs: int, mates: Mapping | None = None) -> tuple[float, float, float]:
+        """One cycle with every sensor value from `_N_SENSOR_VALUES` float64s at address `inputs`
+        (laid out as INPUT_LAYOUT says); (u, w, kick). Only for models with those three actuators
+        (`FAST` is True); the same result as `step` with the same values."""
+        self._put_mates(mates)
+        self._mirror_stale = True
+        h = self._h
+        mates_at, counts_at, act_at = self._addresses
+        self._fast_cycle(h, inputs, mates_at, counts_at, act_at)
         act = self._act
-        return {name: act[i] for i, name in enumerate(self.ACTUATORS)}
+        u, w, kick = self._UWK
+        return act[u], act[w], act[kick]
+
+    def trace_at(self, address: int) -> None:
+        """trace() written as TRACE_SIZE float64s at `address` (a row of the trace recorder)."""
+        self._fast_trace(self._h, address, self.TRACE_SIZE)
 
     def get(self, name: str):
         slot = self._SLOTS[name]
@@ -184,6 +215,8 @@ class CppController:
     def public(self) -> dict:
         n, buf = len(self.PUBLIC), self._public
         self._lib.ddc_public_values(self._h, buf, n)
+        if self._PUBLIC_FLOAT:
+            return dict(zip(self.PUBLIC, buf, strict=False))
         return {name: _unflat([buf[i]], (), self._PUBLIC_TYPES[i]) for i, name in enumerate(self.PUBLIC)}
 
     def trace(self) -> list[float]:
@@ -204,6 +237,10 @@ class CppController:
 def controller_class(program: ir.Program, library: Path) -> type[CppController]:
     """A CppController subclass for `program` compiled into `library`."""
     lib = open_library(library)
+    # The fast protocol's entry points take plain addresses (ints): no ctypes conversions per call.
+    fast_cycle, fast_trace = lib["ddc_cycle"], lib["ddc_trace"]
+    fast_cycle.argtypes, fast_cycle.restype = [ctypes.c_void_p] * 5, ctypes.c_int
+    fast_trace.argtypes, fast_trace.restype = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int], ctypes.c_int
     layout = program.trace_layout()
     slots = {t.name: i for i, t in enumerate(layout)}
     sensors = {s.name for s in program.states_of(StateClass.SENSOR)}
@@ -229,7 +266,17 @@ def controller_class(program: ir.Program, library: Path) -> type[CppController]:
         "_TYPES": [(t.type.base, t.type.dims) for t in layout],
         "_PARAMS": {p.name: (i, p.type.base) for i, p in enumerate(program.parameters)},
         "_PUBLIC_TYPES": [s.type.base for s in program.public],
+        "_PUBLIC_FLOAT": all(s.type.base == "float" for s in program.public),
+        "_fast_cycle": staticmethod(fast_cycle),
+        "_fast_trace": staticmethod(fast_trace),
     }
+    actuators = attrs["ACTUATORS"]
+    # Sensors in slot order, (name, offset, size): the flat row ddc_cycle reads.
+    attrs["INPUT_LAYOUT"] = tuple(
+        (t.name, t.offset, t.type.size) for t in sorted(layout, key=lambda t: t.offset) if t.name in sensors
+    )
+    attrs["FAST"] = all(a in actuators for a in ("u", "w", "kick"))
+    attrs["_UWK"] = tuple(actuators.index(a) for a in ("u", "w", "kick")) if attrs["FAST"] else (0, 0, 0)
     return type(f"{program.name}_cpp", (CppController,), attrs)
 
 

@@ -46,6 +46,25 @@ class Controller(Protocol):
     def trace(self) -> Sequence[float]: ...
 
 
+class FastController(Controller, Protocol):
+    """The optional fast protocol (the compiled C++ controllers offer it): the engine uses it when
+    `FAST` is true and the sensor frame has every sensor of `INPUT_LAYOUT`.
+
+    - `INPUT_LAYOUT`: the sensors as one flat float64 row, (name, offset, size) per sensor;
+    - `step_at(address, mates)`: one cycle reading that row at memory address `address` (the
+      engine packs all robots' readings once per cycle, `SensorFrame.packed`), giving (u, w, kick);
+    - `trace_at(address)`: what `trace()` would give, written as float64s at `address` (the
+      robot's row of the trace recorder), nothing returned.
+    It must give exactly what `step` and `trace` give for the same readings."""
+
+    FAST: bool
+    INPUT_LAYOUT: tuple[tuple[str, int, int], ...]
+
+    def step_at(self, inputs: int, mates: Mapping[str, Sequence[float]] | None) -> tuple: ...
+
+    def trace_at(self, address: int) -> None: ...
+
+
 ControllerFactory = Callable[[TeamEntry, int], Controller]
 
 
@@ -139,6 +158,10 @@ class Engine:
         widths = [len(ctrl.trace()) for ctrl in self.controllers]
         self.writer = TraceWriter(self.total_cycles, len(self.robots), widths, len(field.goals))
         self._state_columns = np.arange(self.writer.states.shape[2]) < np.array(widths)[:, None]
+        frame_names = set(self.sensors.names)
+        self._fast = [_fast_input(ctrl, frame_names) for ctrl in self.controllers]
+        self._states_address = self.writer.states.ctypes.data  # preallocated, never replaced
+        self._states_row = 8 * self.writer.states.shape[2]
         self.teams_scored = [g.defended_by for g in field.goals]
         self.shots: ShotRunner | None = None
         if scenario.shots is not None:
@@ -165,8 +188,12 @@ class Engine:
         self._join_and_leave(k * self.dt)
         for board in self.blackboards:
             board.deliver(k)
-        self.frame = self.sensors.read()  # kept for viewers (laser rays)
-        readings = self.frame.robots(lists=True)  # lists: the controllers convert them faster
+        self.frame = frame = self.sensors.read()  # kept for viewers (laser rays)
+        readings = None  # per-robot dictionaries, only built for controllers without the fast path
+        packed: dict = {}  # input layout -> address of the packed readings of all robots
+        n = len(self.robots)
+        fast_ok = k < self.writer.capacity  # (the fast path writes its trace row in place)
+        trace_at = self._states_address + k * n * self._states_row
         states = []
         rows = []  # one numpy assignment for all commands: a row at a time costs more than the rest
         for j, ((t, i, _), active) in enumerate(zip(self.robots, w.active.tolist(), strict=True)):
@@ -174,8 +201,19 @@ class Engine:
                 states.append(None)
                 rows.append(IDLE)
                 continue
+            fast = self._fast[j] if fast_ok else None
             try:
-                row, values = self._run_controller(j, t, i, readings[j], k)
+                if fast is None:
+                    if readings is None:
+                        readings = frame.robots(lists=True)  # lists: the controllers convert them faster
+                    row, values = self._run_controller(j, t, i, readings[j], k)
+                else:
+                    layout, width = fast
+                    base = packed.get(layout)
+                    if base is None:
+                        base = packed[layout] = frame.packed(layout, width).ctypes.data
+                    row = self._run_fast(j, t, i, base + 8 * width * j, trace_at + j * self._states_row, k)
+                    values = None  # already in the trace row
             except ControllerFault as fault:
                 self.fault = fault
                 return False
@@ -229,6 +267,24 @@ class Engine:
             value = row[ACTUATORS.index(name)]
             raise ControllerFault(self.scenario.teams[t].name, i, k, k * self.dt, f"actuator {name}", value)
         return row, values
+
+    def _run_fast(self, j: int, t: int, i: int, inputs: int, trace_at: int, k: int):
+        ctrl = self.controllers[j]
+        board = self.blackboards[t]
+        try:
+            row = ctrl.step_at(inputs, board.mates(i, k))
+            board.publish(k, i, ctrl.public())
+            ctrl.trace_at(trace_at)
+        except Exception as error:
+            team = self.scenario.teams[t].name
+            raise ControllerFault(
+                team, i, k, k * self.dt, f"raised {type(error).__name__}: {error}"
+            ) from error
+        if not (math.isfinite(row[0]) and math.isfinite(row[1]) and math.isfinite(row[2])):
+            name = next(n for n, v in zip(ACTUATORS, row, strict=True) if not math.isfinite(v))
+            value = row[ACTUATORS.index(name)]
+            raise ControllerFault(self.scenario.teams[t].name, i, k, k * self.dt, f"actuator {name}", value)
+        return row
 
     def _state_fault(self, bad: np.ndarray, k: int) -> ControllerFault:
         j, index = (int(v) for v in np.argwhere(bad)[0])
@@ -311,6 +367,16 @@ class Engine:
         }
         team_of_robot = [t for t, _, _ in self.robots]
         return self.writer.save(path, team_of_robot, meta)
+
+
+def _fast_input(ctrl: Any, frame_names: set[str]) -> tuple | None:
+    """(input layout, row width) when the engine can drive `ctrl` through the fast protocol."""
+    if not getattr(ctrl, "FAST", False) or not hasattr(ctrl, "step_at") or not hasattr(ctrl, "trace_at"):
+        return None
+    layout = tuple((str(name), int(offset), int(size)) for name, offset, size in ctrl.INPUT_LAYOUT)
+    if not all(name in frame_names for name, _, _ in layout):
+        return None  # a sensor the frame lacks keeps its value: the generic step does that
+    return layout, max((offset + size for _, offset, size in layout), default=0)
 
 
 def state_name(monitor: Any, index: int) -> str:

@@ -35,6 +35,35 @@ class SensorFrame:
 
     arrays: dict[str, np.ndarray] = dataclass_field(default_factory=dict)
     kinds: dict[str, type] = dataclass_field(default_factory=dict)
+    _packed: dict = dataclass_field(default_factory=dict, repr=False, compare=False)
+
+    def packed(self, layout: tuple[tuple[str, int, int], ...], width: int) -> np.ndarray:
+        """All robots' readings as one C-contiguous float64 matrix (N, width): sensor `name` in
+        columns offset .. offset + size of each row (a vector cut or padded with zeros to size,
+        bools as 0/1), the rest zero. Built once per layout and frame (the engine's fast path:
+        each compiled controller reads its row in place)."""
+        out = self._packed.get(layout)
+        if out is not None:
+            return out
+        first = next(iter(self.arrays.values()), None)
+        n = 0 if first is None else len(first)
+        complete = sum(size for _, _, size in layout) == width
+        out = np.empty((n, width)) if complete else np.zeros((n, width))
+        for name, offset, size in layout:
+            values = self.arrays[name]
+            if values.ndim == 1:
+                if size == 1:
+                    out[:, offset] = values
+                    continue
+                values = values[:, None]
+            elif values.ndim > 2:
+                values = values.reshape(n, -1)
+            m = min(size, values.shape[1])
+            out[:, offset : offset + m] = values[:, :m]
+            if m < size:
+                out[:, offset + m : offset + size] = 0.0
+        self._packed[layout] = out
+        return out
 
     def robot(self, i: int) -> dict:
         return {name: self._value(name, i) for name in self.arrays}

@@ -57,13 +57,39 @@ class _Timed:
         return out
 
 
+class _TimedFast(_Timed):
+    """`_Timed` for a controller with the engine's fast protocol (sim.engine.FastController)."""
+
+    __slots__ = ("FAST", "INPUT_LAYOUT")
+
+    def __init__(self, inner, clock: list[float]):
+        super().__init__(inner, clock)
+        self.FAST, self.INPUT_LAYOUT = inner.FAST, inner.INPUT_LAYOUT
+
+    def step_at(self, inputs, mates):
+        start = time.perf_counter()
+        out = self.inner.step_at(inputs, mates)
+        self.clock[0] += time.perf_counter() - start
+        return out
+
+    def trace_at(self, address):
+        start = time.perf_counter()
+        self.inner.trace_at(address)
+        self.clock[0] += time.perf_counter() - start
+
+
+def _timed(inner, clock: list[float]) -> _Timed:
+    fast = getattr(inner, "FAST", False) and hasattr(inner, "step_at") and hasattr(inner, "trace_at")
+    return (_TimedFast if fast else _Timed)(inner, clock)
+
+
 def measure(controller: str, seconds: float = 20.0, scenario: str = "match-4v4") -> dict:
     """Microseconds per cycle of the match with `controller` ("python" or "cpp") for every team."""
     path = scenario_path(scenario)
     loaded, field = load_scenario(path, {"seconds": seconds})
     factory = controller_factory(loaded, path, controller)
     clocks = {"world": [0.0], "sensors": [0.0], "readings": [0.0], "controllers": [0.0]}
-    engine = Engine(loaded, field, lambda team, i: _Timed(factory(team, i), clocks["controllers"]))
+    engine = Engine(loaded, field, lambda team, i: _timed(factory(team, i), clocks["controllers"]))
     _time_method(engine.world, "step", clocks["world"])
     _time_method(engine.referee, "observe", clocks["world"])
     read = engine.sensors.read
@@ -71,7 +97,9 @@ def measure(controller: str, seconds: float = 20.0, scenario: str = "match-4v4")
     def timed_read():
         start = time.perf_counter()
         frame = read()
+        # The readings: the per-robot dictionaries, or the packed rows of the fast path.
         _time_method(frame, "robots", clocks["readings"])
+        _time_method(frame, "packed", clocks["readings"])
         clocks["sensors"][0] += time.perf_counter() - start
         return frame
 

@@ -1,0 +1,85 @@
+"""The engine's fast protocol (sim.engine.FastController, offered by the compiled C++ controllers):
+packed sensor rows, (u, w, kick) from `step_at`, the trace written in place; it gives byte for byte
+the trace of the generic step/public/trace path, and the generic path keeps working beside it."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from sim import engine as engine_module
+from sim.controllers import controller_factory
+from sim.engine import Engine
+from sim.scenario import load_scenario, scenario_path
+from sim.trace import read_trace
+
+pytest.importorskip("codegen.cpp_controller")
+
+
+def _engine(tmp_path, name, seconds=3.0, fast=True, monkeypatch=None):
+    path = scenario_path("match-4v4")
+    scenario, field = load_scenario(path, {"seconds": seconds})
+    factory = controller_factory(scenario, path, "cpp")
+    if not fast:
+        monkeypatch.setattr(engine_module, "_fast_input", lambda ctrl, names: None)
+    engine = Engine(scenario, field, factory, trace_path=tmp_path / f"{name}.npz")
+    if not fast:
+        monkeypatch.undo()
+    return engine
+
+
+def test_fast_path_gives_the_generic_trace_byte_for_byte(tmp_path, monkeypatch):
+    fast = _engine(tmp_path, "fast")
+    slow = _engine(tmp_path, "slow", fast=False, monkeypatch=monkeypatch)
+    assert all(f is not None for f in fast._fast) and all(f is None for f in slow._fast)
+    a, b = fast.run(), slow.run()
+    assert a.fault is None and b.fault is None and a.metrics["score"] == b.metrics["score"]
+    assert (tmp_path / "fast.npz").read_bytes() == (tmp_path / "slow.npz").read_bytes()
+
+
+def test_fast_and_generic_controllers_mix_in_one_match(tmp_path, monkeypatch):
+    """Half the robots on the generic path (as a Python or scripted controller would be)."""
+    reference = _engine(tmp_path, "reference")
+    mixed = _engine(tmp_path, "mixed")
+    mixed._fast = [f if j % 2 else None for j, f in enumerate(mixed._fast)]
+    reference.run(), mixed.run()
+    ta, tb = read_trace(tmp_path / "reference.npz"), read_trace(tmp_path / "mixed.npz")
+    for key in ("poses", "ball", "states", "active", "score"):
+        assert np.array_equal(ta[key], tb[key], equal_nan=True), key
+
+
+def test_step_at_equals_step_and_trace_at_equals_trace(tmp_path):
+    engine = _engine(tmp_path, "unused", seconds=0.2)
+    frame = engine.sensors.read()
+    readings = frame.robots(lists=True)
+    cls = type(engine.controllers[1])
+    a, b = cls(), cls()
+    layout, width = engine_module._fast_input(a, set(frame.arrays))
+    packed = frame.packed(layout, width)
+    assert packed.flags.c_contiguous and packed.shape == (engine.world.n, width)
+    mates = {name: [0.5, -1.0] for name in cls.PUBLIC}
+    for _ in range(3):
+        out = a.step(readings[1], mates)
+        row = b.step_at(packed.ctypes.data + packed.strides[0], mates)
+        assert row == (out["u"], out["w"], out["kick"])
+        assert a.public() == b.public()
+        buf = np.full(cls.TRACE_SIZE + 1, np.nan)
+        b.trace_at(buf.ctypes.data)
+        assert buf[:-1].tolist() == a.trace() and np.isnan(buf[-1])
+    # After step_at, a generic step with only some sensors keeps the others' last values.
+    partial = {"ball_seen": readings[1]["ball_seen"]}
+    assert a.step(partial, mates) == b.step(partial, mates)
+    assert a.trace() == b.trace()
+
+
+def test_packed_rows_hold_each_robots_readings(tmp_path):
+    engine = _engine(tmp_path, "unused", seconds=0.2)
+    frame = engine.sensors.read()
+    layout, width = engine_module._fast_input(engine.controllers[0], set(frame.arrays))
+    packed = frame.packed(layout, width)
+    assert frame.packed(layout, width) is packed  # once per frame and layout
+    for j, reading in enumerate(frame.robots(lists=True)):
+        for name, offset, size in layout:
+            value = reading[name]
+            expected = [float(v) for v in value] if isinstance(value, list) else [float(value)]
+            assert packed[j, offset : offset + size].tolist() == expected, name
