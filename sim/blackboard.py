@@ -30,26 +30,36 @@ class TeamBlackboard:
         self.rng = rng if rng is not None else np.random.default_rng(0)
         self.present = [True] * members
         self.names: list[str] = []  # every public state name seen, in first-seen order
+        self._known: set[str] = set()
+        self._others: list[list[int]] = []  # per sender, the receivers present (join/leave renew it)
+        self._others_of: list[bool] = []  # the `present` the receivers were computed for
         self._in_flight: deque = deque()  # (arrival cycle, sender, receivers, values)
         self._inbox: list[dict[int, tuple[int, dict[str, float]]]] = [{} for _ in range(members)]
 
     def declare(self, names) -> None:
         """Public state names that exist before anything is sent (their vectors start empty)."""
         for name in names:
-            if name not in self.names:
+            if name not in self._known:
                 self.names.append(name)
+                self._known.add(name)
 
     def publish(self, cycle: int, sender: int, values: Mapping[str, float]) -> None:
-        if not self.present[sender] or not values:
+        present = self.present
+        if not present[sender] or not values:
             return
         values = dict(values)
-        for name in values:
-            if name not in self.names:
-                self.names.append(name)
-        receivers = [r for r in range(self.members) if r != sender and self.present[r]]
-        if self.loss > 0.0 and receivers:
-            kept = self.rng.random(len(receivers)) >= self.loss
-            receivers = [r for r, k in zip(receivers, kept, strict=True) if k]
+        if not self._known.issuperset(values):
+            self.declare(values)
+        if self._others_of != present:
+            self._others_of = list(present)
+            self._others = [
+                [r for r in range(self.members) if r != s and present[r]] for s in range(self.members)
+            ]
+        receivers = self._others[sender]
+        loss = self.loss
+        if loss > 0.0 and receivers:
+            draws = self.rng.random(len(receivers)).tolist()
+            receivers = [r for r, d in zip(receivers, draws, strict=True) if d >= loss]
         if receivers:
             self._in_flight.append((cycle + self.delay, sender, receivers, values))
 
@@ -73,11 +83,18 @@ class TeamBlackboard:
         return out
 
     def mates(self, receiver: int, cycle: int) -> dict[str, list[float]]:
-        """The dynamic vectors of `receiver`: per public state, the values of its mates in mate order."""
+        """The dynamic vectors of `receiver`: per public state, the values of its mates in mate order
+        (what `heard` gives, without building its list)."""
         vectors: dict[str, list[float]] = {name: [] for name in self.names}
-        for _, _, values in self.heard(receiver, cycle):
-            for name, value in values.items():
-                vectors[name].append(value)
+        inbox = self._inbox[receiver]
+        if not inbox:
+            return vectors
+        oldest, present = cycle - self.stale_cycles, self.present
+        for sender in sorted(inbox):
+            arrival, values = inbox[sender]
+            if arrival > oldest and present[sender]:
+                for name, value in values.items():
+                    vectors[name].append(value)
         return vectors
 
     def leave(self, robot: int) -> None:
