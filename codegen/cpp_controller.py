@@ -166,7 +166,12 @@ class CppController:
         else:
             team, mbuf = self.TEAM_SIZE, self._mates
             for i, name in enumerate(self.PUBLIC):
-                values = list(mates.get(name) or ())[:team]
+                values = mates.get(name)
+                if not values:
+                    counts[i] = 0
+                    continue
+                if type(values) is not list or len(values) > team:
+                    values = list(values)[:team]
                 counts[i] = len(values)
                 mbuf[i * team : i * team + len(values)] = values
 
@@ -217,7 +222,8 @@ class CppController:
         self._lib.ddc_public_values(self._h, buf, n)
         if self._PUBLIC_FLOAT:
             return dict(zip(self.PUBLIC, buf, strict=False))
-        return {name: _unflat([buf[i]], (), self._PUBLIC_TYPES[i]) for i, name in enumerate(self.PUBLIC)}
+        # (what _unflat gives for a scalar: float, int or bool of the value)
+        return {name: conv(v) for name, conv, v in zip(self.PUBLIC, self._PUBLIC_CONV, buf, strict=False)}
 
     def trace(self) -> list[float]:
         self._lib.ddc_trace(self._h, self._trace, self.TRACE_SIZE)
@@ -266,6 +272,9 @@ def controller_class(program: ir.Program, library: Path) -> type[CppController]:
         "_TYPES": [(t.type.base, t.type.dims) for t in layout],
         "_PARAMS": {p.name: (i, p.type.base) for i, p in enumerate(program.parameters)},
         "_PUBLIC_TYPES": [s.type.base for s in program.public],
+        "_PUBLIC_CONV": tuple(
+            {"float": float, "int": int, "bool": bool}[s.type.base] for s in program.public
+        ),
         "_PUBLIC_FLOAT": all(s.type.base == "float" for s in program.public),
         "_fast_cycle": staticmethod(fast_cycle),
         "_fast_trace": staticmethod(fast_trace),
