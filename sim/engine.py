@@ -10,6 +10,7 @@ import time as clock
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from dataclasses import field as dataclass_field
+from math import isfinite
 from pathlib import Path
 from typing import Any, Protocol
 
@@ -160,8 +161,17 @@ class Engine:
         self._state_columns = np.arange(self.writer.states.shape[2]) < np.array(widths)[:, None]
         frame_names = set(self.sensors.names)
         self._fast = [_fast_input(ctrl, frame_names) for ctrl in self.controllers]
-        self._states_address = self.writer.states.ctypes.data  # preallocated, never replaced
-        self._states_row = 8 * self.writer.states.shape[2]
+        states = self.writer.states  # preallocated, never replaced: the fast path writes into it
+        self._states_address = states.ctypes.data
+        self._states_cycle = states.strides[0]
+        self._plan = [
+            (ctrl, t, i, None if f is None else (f[0], 8 * f[1]), j * states.strides[1])
+            for j, ((t, i, _), ctrl, f) in enumerate(
+                zip(self.robots, self.controllers, self._fast, strict=True)
+            )
+        ]
+        self._finite = np.empty(states.shape[1:], dtype=bool)
+        self._checked: tuple[bytes, np.ndarray] | None = None
         self.teams_scored = [g.defended_by for g in field.goals]
         self.shots: ShotRunner | None = None
         if scenario.shots is not None:
@@ -191,28 +201,40 @@ class Engine:
         self.frame = frame = self.sensors.read()  # kept for viewers (laser rays)
         readings = None  # per-robot dictionaries, only built for controllers without the fast path
         packed: dict = {}  # input layout -> address of the packed readings of all robots
-        n = len(self.robots)
         fast_ok = k < self.writer.capacity  # (the fast path writes its trace row in place)
-        trace_at = self._states_address + k * n * self._states_row
+        trace_base = self._states_address + k * self._states_cycle
+        boards, plan = self.blackboards, self._plan
         states = []
         rows = []  # one numpy assignment for all commands: a row at a time costs more than the rest
-        for j, ((t, i, _), active) in enumerate(zip(self.robots, w.active.tolist(), strict=True)):
+        for j, active in enumerate(w.active.tolist()):
             if not active:
                 states.append(None)
                 rows.append(IDLE)
                 continue
-            fast = self._fast[j] if fast_ok else None
+            ctrl, t, i, fast, trace_offset = plan[j]
             try:
-                if fast is None:
+                if fast is None or not fast_ok:
                     if readings is None:
                         readings = frame.robots(lists=True)  # lists: the controllers convert them faster
                     row, values = self._run_controller(j, t, i, readings[j], k)
                 else:
-                    layout, width = fast
+                    # The fast protocol (FastController), inline: this loop runs 8 times a cycle.
+                    layout, row_bytes = fast
                     base = packed.get(layout)
                     if base is None:
-                        base = packed[layout] = frame.packed(layout, width).ctypes.data
-                    row = self._run_fast(j, t, i, base + 8 * width * j, trace_at + j * self._states_row, k)
+                        base = packed[layout] = frame.packed(layout, row_bytes // 8).ctypes.data
+                    board = boards[t]
+                    try:
+                        row = ctrl.step_at(base + row_bytes * j, board.mates(i, k))
+                        board.publish(k, i, ctrl.public())
+                        ctrl.trace_at(trace_base + trace_offset)
+                    except Exception as error:
+                        team = self.scenario.teams[t].name
+                        raise ControllerFault(
+                            team, i, k, k * self.dt, f"raised {type(error).__name__}: {error}"
+                        ) from error
+                    if not (isfinite(row[0]) and isfinite(row[1]) and isfinite(row[2])):
+                        self._actuator_fault(t, i, k, row)
                     values = None  # already in the trace row
             except ControllerFault as fault:
                 self.fault = fault
@@ -223,10 +245,12 @@ class Engine:
         command[:] = rows
         score = [self.referee.score[name] for name in self.teams_scored]
         self.writer.record(k * self.dt, w.pose, w.ball, w.active, score, states)
-        # States are checked on the recorded row, all robots at once (the padding is not looked at).
-        bad = ~np.isfinite(self.writer.states[k]) & self._state_columns & w.active[:, None]
-        if bad.any():
+        # States are checked on the recorded row, all robots at once (the padding is not looked at):
+        # a state column of an active robot that is not finite.
+        finite = np.isfinite(self.writer.states[k], out=self._finite)
+        if np.less(finite, self._checked_columns(), out=finite).any():
             self.writer.count -= 1  # the trace keeps the complete cycles before the fault
+            bad = ~np.isfinite(self.writer.states[k]) & self._state_columns & w.active[:, None]
             self.fault = self._state_fault(bad, k)
             return False
         w.step(command)
@@ -262,29 +286,21 @@ class Engine:
             raise ControllerFault(
                 team, i, k, k * self.dt, f"raised {type(error).__name__}: {error}"
             ) from error
-        if not (math.isfinite(row[0]) and math.isfinite(row[1]) and math.isfinite(row[2])):
-            name = next(n for n, v in zip(ACTUATORS, row, strict=True) if not math.isfinite(v))
-            value = row[ACTUATORS.index(name)]
-            raise ControllerFault(self.scenario.teams[t].name, i, k, k * self.dt, f"actuator {name}", value)
+        if not (isfinite(row[0]) and isfinite(row[1]) and isfinite(row[2])):
+            self._actuator_fault(t, i, k, row)
         return row, values
 
-    def _run_fast(self, j: int, t: int, i: int, inputs: int, trace_at: int, k: int):
-        ctrl = self.controllers[j]
-        board = self.blackboards[t]
-        try:
-            row = ctrl.step_at(inputs, board.mates(i, k))
-            board.publish(k, i, ctrl.public())
-            ctrl.trace_at(trace_at)
-        except Exception as error:
-            team = self.scenario.teams[t].name
-            raise ControllerFault(
-                team, i, k, k * self.dt, f"raised {type(error).__name__}: {error}"
-            ) from error
-        if not (math.isfinite(row[0]) and math.isfinite(row[1]) and math.isfinite(row[2])):
-            name = next(n for n, v in zip(ACTUATORS, row, strict=True) if not math.isfinite(v))
-            value = row[ACTUATORS.index(name)]
-            raise ControllerFault(self.scenario.teams[t].name, i, k, k * self.dt, f"actuator {name}", value)
-        return row
+    def _actuator_fault(self, t: int, i: int, k: int, row) -> None:
+        name = next(n for n, v in zip(ACTUATORS, row, strict=True) if not math.isfinite(v))
+        value = row[ACTUATORS.index(name)]
+        raise ControllerFault(self.scenario.teams[t].name, i, k, k * self.dt, f"actuator {name}", value)
+
+    def _checked_columns(self) -> np.ndarray:
+        """The state columns the NaN check looks at: those of the active robots (cached per `active`)."""
+        key = self.world.active.tobytes()
+        if self._checked is None or self._checked[0] != key:
+            self._checked = (key, self._state_columns & self.world.active[:, None])
+        return self._checked[1]
 
     def _state_fault(self, bad: np.ndarray, k: int) -> ControllerFault:
         j, index = (int(v) for v in np.argwhere(bad)[0])

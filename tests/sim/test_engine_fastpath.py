@@ -41,7 +41,8 @@ def test_fast_and_generic_controllers_mix_in_one_match(tmp_path, monkeypatch):
     """Half the robots on the generic path (as a Python or scripted controller would be)."""
     reference = _engine(tmp_path, "reference")
     mixed = _engine(tmp_path, "mixed")
-    mixed._fast = [f if j % 2 else None for j, f in enumerate(mixed._fast)]
+    mixed._plan = [entry if j % 2 else (*entry[:3], None, entry[4]) for j, entry in enumerate(mixed._plan)]
+    assert sum(entry[3] is None for entry in mixed._plan) == 4
     reference.run(), mixed.run()
     ta, tb = read_trace(tmp_path / "reference.npz"), read_trace(tmp_path / "mixed.npz")
     for key in ("poses", "ball", "states", "active", "score"):
