@@ -4,6 +4,8 @@ the trace of the generic step/public/trace path, and the generic path keeps work
 
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 import pytest
 
@@ -84,3 +86,61 @@ def test_packed_rows_hold_each_robots_readings(tmp_path):
             value = reading[name]
             expected = [float(v) for v in value] if isinstance(value, list) else [float(value)]
             assert packed[j, offset : offset + size].tolist() == expected, name
+
+
+def _faulty_factory(kind: str, robot: int, at: int):
+    """The C++ controllers of match-4v4, one of which goes wrong at cycle `at` on the fast path."""
+    path = scenario_path("match-4v4")
+    scenario, field = load_scenario(path, {"seconds": 1.0})
+    inner = controller_factory(scenario, path, "cpp")
+    made = []
+
+    def factory(team, i):
+        ctrl = inner(team, i)
+        made.append(ctrl)
+        if len(made) - 1 != robot:
+            return ctrl
+        cls = type(ctrl)
+        cycles = [0]
+
+        class Faulty(cls):
+            __slots__ = ()
+
+            def step_at(self, inputs, mates):
+                row = super().step_at(inputs, mates)
+                cycles[0] += 1
+                if kind == "actuator" and cycles[0] > at:
+                    return (row[0], float("nan"), row[2])
+                if kind == "raise" and cycles[0] > at:
+                    raise RuntimeError("boom")
+                return row
+
+            def trace_at(self, address):
+                super().trace_at(address)
+                if kind == "state" and cycles[0] > at:
+                    np.frombuffer((ctypes.c_double * 3).from_address(address), dtype=np.float64)[2] = np.inf
+
+        faulty = Faulty()
+        faulty.monitor = ctrl.monitor
+        return faulty
+
+    return scenario, field, factory
+
+
+@pytest.mark.parametrize(
+    ("kind", "what"), [("actuator", "actuator w"), ("raise", "raised RuntimeError: boom"), ("state", None)]
+)
+def test_faults_on_the_fast_path_name_robot_cycle_and_state(tmp_path, kind, what):
+    scenario, field, factory = _faulty_factory(kind, robot=5, at=7)
+    engine = Engine(scenario, field, factory, trace_path=tmp_path / "t.npz")
+    assert engine._plan[5][3] is not None  # on the fast path
+    result = engine.run()
+    fault = result.fault
+    assert fault is not None and (fault.team, fault.robot, fault.cycle) == ("yellow", 1, 7)
+    if kind == "state":
+        name = engine.controllers[5].monitor["states"][2]["name"]
+        assert fault.what == f"state {name}" and fault.value == np.inf
+    else:
+        assert fault.what == what
+    trace = read_trace(tmp_path / "t.npz")
+    assert len(trace["time"]) == 7 and np.isfinite(trace["states"][:, 5, :3]).all()
