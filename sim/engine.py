@@ -164,8 +164,11 @@ class Engine:
         states = self.writer.states  # preallocated, never replaced: the fast path writes into it
         self._states_address = states.ctypes.data
         self._states_cycle = states.strides[0]
+        # Input layouts by number (a layout is a long tuple: hashing it per robot costs too much).
+        self._layouts = list(dict.fromkeys(f for f in self._fast if f is not None))
+        self._packed_none = [None] * len(self._layouts)
         self._plan = [
-            (ctrl, t, i, None if f is None else (f[0], 8 * f[1]), j * states.strides[1])
+            (ctrl, t, i, None if f is None else (self._layouts.index(f), 8 * f[1]), j * states.strides[1])
             for j, ((t, i, _), ctrl, f) in enumerate(
                 zip(self.robots, self.controllers, self._fast, strict=True)
             )
@@ -200,7 +203,7 @@ class Engine:
             board.deliver(k)
         self.frame = frame = self.sensors.read()  # kept for viewers (laser rays)
         readings = None  # per-robot dictionaries, only built for controllers without the fast path
-        packed: dict = {}  # input layout -> address of the packed readings of all robots
+        packed = self._packed_none.copy()  # per input layout, the address of the packed readings
         fast_ok = k < self.writer.capacity  # (the fast path writes its trace row in place)
         trace_base = self._states_address + k * self._states_cycle
         boards, plan = self.blackboards, self._plan
@@ -220,9 +223,9 @@ class Engine:
                 else:
                     # The fast protocol (FastController), inline: this loop runs 8 times a cycle.
                     layout, row_bytes = fast
-                    base = packed.get(layout)
+                    base = packed[layout]
                     if base is None:
-                        base = packed[layout] = frame.packed(layout, row_bytes // 8).ctypes.data
+                        base = packed[layout] = frame.packed(*self._layouts[layout]).ctypes.data
                     board = boards[t]
                     try:
                         row = ctrl.step_at(base + row_bytes * j, board.mates(i, k))

@@ -47,21 +47,26 @@ class SensorFrame:
             return out
         first = next(iter(self.arrays.values()), None)
         n = 0 if first is None else len(first)
-        complete = sum(size for _, _, size in layout) == width
-        out = np.empty((n, width)) if complete else np.zeros((n, width))
-        for name, offset, size in layout:
-            values = self.arrays[name]
-            if values.ndim == 1:
-                if size == 1:
-                    out[:, offset] = values
+        plan, covered = _pack_plan(layout)
+        out = np.empty((n, width)) if covered == width else np.zeros((n, width))
+        arrays = self.arrays
+        for kind, *item in plan:
+            if kind == "run":  # scalar sensors in consecutive columns: one copy for all of them
+                start, stop, names = item
+                group = [arrays[name] for name in names]
+                flat = True
+                for values in group:
+                    if values.ndim != 1:
+                        flat = False
+                        break
+                if flat:
+                    out[:, start:stop].T[:] = np.array(group, dtype=np.float64)
                     continue
-                values = values[:, None]
-            elif values.ndim > 2:
-                values = values.reshape(n, -1)
-            m = min(size, values.shape[1])
-            out[:, offset : offset + m] = values[:, :m]
-            if m < size:
-                out[:, offset + m : offset + size] = 0.0
+                for k, name in enumerate(names):
+                    _pack_one(out, arrays[name], n, start + k, 1)
+            else:
+                name, offset, size = item
+                _pack_one(out, arrays[name], n, offset, size)
         self._packed[layout] = out
         return out
 
@@ -81,6 +86,54 @@ class SensorFrame:
             columns[name] = list(values) if self.kinds[name] is np.ndarray and not lists else values.tolist()
         names = list(columns)
         return [dict(zip(names, row, strict=True)) for row in zip(*columns.values(), strict=True)]
+
+
+_PACK_PLANS: dict[tuple, tuple[list[tuple], int]] = {}
+
+
+def _pack_plan(layout: tuple[tuple[str, int, int], ...]) -> tuple[list[tuple], int]:
+    """The layout as ("run", start, stop, names) for each run of two or more size-1 entries in
+    consecutive columns, and ("one", name, offset, size) for the other entries; and the number
+    of columns it fills."""
+    plan = _PACK_PLANS.get(layout)
+    if plan is None:
+        runs: list[list] = []
+        for name, offset, size in layout:
+            if size == 1 and runs and runs[-1][0] == "run" and runs[-1][2] == offset:
+                runs[-1][2] = offset + 1
+                runs[-1][3].append(name)
+            elif size == 1:
+                runs.append(["run", offset, offset + 1, [name]])
+            else:
+                runs.append(["one", name, offset, size])
+        plan = [
+            ("one", r[3][0], r[1], 1)
+            if r[0] == "run" and len(r[3]) == 1
+            else (*r[:3], tuple(r[3]))
+            if r[0] == "run"
+            else tuple(r)
+            for r in runs
+        ]
+        plan = _PACK_PLANS[layout] = (plan, sum(size for _, _, size in layout))
+    return plan
+
+
+def _pack_one(out: np.ndarray, values: np.ndarray, n: int, offset: int, size: int) -> None:
+    shape = values.shape
+    if len(shape) == 2 and shape[1] == size:
+        out[:, offset : offset + size] = values
+        return
+    if values.ndim == 1:
+        if size == 1:
+            out[:, offset] = values
+            return
+        values = values[:, None]
+    elif values.ndim > 2:
+        values = values.reshape(n, -1)
+    m = min(size, values.shape[1])
+    out[:, offset : offset + m] = values[:, :m]
+    if m < size:
+        out[:, offset + m : offset + size] = 0.0
 
 
 class Sensors:
