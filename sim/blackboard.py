@@ -2,7 +2,8 @@
 
 Each cycle every present robot publishes its public states; each mate receives the message
 `latency` later (rounded to cycles, at least one: what is sent in a cycle is read in the next)
-unless it is lost (probability `loss`, drawn per message and receiver). A robot reads its mates'
+unless it is lost (probability `loss`, drawn per message and receiver; the draws of a cycle's
+messages are made together when they are next looked at, in the order they were sent). A robot reads its mates'
 latest values as dynamic vectors; a mate that left, or whose messages stopped arriving for
 `stale` seconds, is simply not in them any more, and with no mates a vector is empty.
 """
@@ -34,6 +35,8 @@ class TeamBlackboard:
         self._others: list[list[int]] = []  # per sender, the receivers present (join/leave renew it)
         self._others_of: list[bool] = []  # the `present` the receivers were computed for
         self._in_flight: deque = deque()  # (arrival cycle, sender, receivers, values)
+        self._undrawn: list = []  # messages sent whose losses are not drawn yet, in sending order
+        self._undrawn_count = 0  # their receivers, one draw each
         self._inbox: list[dict[int, tuple[int, dict[str, float]]]] = [{} for _ in range(members)]
 
     def declare(self, names) -> None:
@@ -56,15 +59,32 @@ class TeamBlackboard:
                 [r for r in range(self.members) if r != s and present[r]] for s in range(self.members)
             ]
         receivers = self._others[sender]
-        loss = self.loss
-        if loss > 0.0 and receivers:
-            draws = self.rng.random(len(receivers)).tolist()
-            receivers = [r for r, d in zip(receivers, draws, strict=True) if d >= loss]
-        if receivers:
+        if not receivers:
+            return
+        if self.loss > 0.0:
+            # One draw per receiver, as sent; all of them in one call later (_draw_losses).
+            self._undrawn.append((cycle + self.delay, sender, receivers, values))
+            self._undrawn_count += len(receivers)
+        else:
             self._in_flight.append((cycle + self.delay, sender, receivers, values))
+
+    def _draw_losses(self) -> None:
+        """The loss draws of the messages sent so far, in sending order (the same numbers as a draw
+        per message: Generator.random(n) gives the next n of the same sequence)."""
+        draws = self.rng.random(self._undrawn_count).tolist()
+        loss, at = self.loss, 0
+        for arrival, sender, receivers, values in self._undrawn:
+            kept = [r for r, d in zip(receivers, draws[at : at + len(receivers)], strict=True) if d >= loss]
+            at += len(receivers)
+            if kept:
+                self._in_flight.append((arrival, sender, kept, values))
+        self._undrawn.clear()
+        self._undrawn_count = 0
 
     def deliver(self, cycle: int) -> None:
         """Messages due by `cycle` arrive in the receivers' inboxes."""
+        if self._undrawn:
+            self._draw_losses()
         while self._in_flight and self._in_flight[0][0] <= cycle:
             arrival, sender, receivers, values = self._in_flight.popleft()
             if not self.present[sender]:
