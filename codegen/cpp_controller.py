@@ -104,6 +104,7 @@ class CppController:
         self._get_sensors()
         self._mirror_stale = False  # True after step_at: _sensors no longer mirrors the model
         self._addresses = tuple(ctypes.addressof(b) for b in (self._mates, self._counts, self._act))
+        self._public_at = ctypes.addressof(self._public)
         for name, value in (params or {}).items():
             self.set_param(name, value)
 
@@ -219,7 +220,7 @@ class CppController:
 
     def public(self) -> dict:
         n, buf = len(self.PUBLIC), self._public
-        self._lib.ddc_public_values(self._h, buf, n)
+        self._fast_public(self._h, self._public_at, n)
         if self._PUBLIC_FLOAT:
             return dict(zip(self.PUBLIC, buf, strict=False))
         # (what _unflat gives for a scalar: float, int or bool of the value)
@@ -244,9 +245,10 @@ def controller_class(program: ir.Program, library: Path) -> type[CppController]:
     """A CppController subclass for `program` compiled into `library`."""
     lib = open_library(library)
     # The fast protocol's entry points take plain addresses (ints): no ctypes conversions per call.
-    fast_cycle, fast_trace = lib["ddc_cycle"], lib["ddc_trace"]
+    fast_cycle, fast_trace, fast_public = lib["ddc_cycle"], lib["ddc_trace"], lib["ddc_public_values"]
     fast_cycle.argtypes, fast_cycle.restype = [ctypes.c_void_p] * 5, ctypes.c_int
     fast_trace.argtypes, fast_trace.restype = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int], ctypes.c_int
+    fast_public.argtypes, fast_public.restype = fast_trace.argtypes, ctypes.c_int
     layout = program.trace_layout()
     slots = {t.name: i for i, t in enumerate(layout)}
     sensors = {s.name for s in program.states_of(StateClass.SENSOR)}
@@ -278,6 +280,7 @@ def controller_class(program: ir.Program, library: Path) -> type[CppController]:
         "_PUBLIC_FLOAT": all(s.type.base == "float" for s in program.public),
         "_fast_cycle": staticmethod(fast_cycle),
         "_fast_trace": staticmethod(fast_trace),
+        "_fast_public": staticmethod(fast_public),
     }
     actuators = attrs["ACTUATORS"]
     # Sensors in slot order, (name, offset, size): the flat row ddc_cycle reads.
