@@ -37,7 +37,10 @@ class TeamBlackboard:
         self._in_flight: deque = deque()  # (arrival cycle, sender, receivers, values)
         self._undrawn: list = []  # messages sent whose losses are not drawn yet, in sending order
         self._undrawn_count = 0  # their receivers, one draw each
-        self._inbox: list[dict[int, tuple[int, dict[str, float]]]] = [{} for _ in range(members)]
+        # Per receiver, per sender: (arrival cycle, values) of the latest message, or None.
+        self._inbox: list[list[tuple[int, dict[str, float]] | None]] = [
+            [None] * members for _ in range(members)
+        ]
 
     def declare(self, names) -> None:
         """Public state names that exist before anything is sent (their vectors start empty)."""
@@ -72,12 +75,18 @@ class TeamBlackboard:
         """The loss draws of the messages sent so far, in sending order (the same numbers as a draw
         per message: Generator.random(n) gives the next n of the same sequence)."""
         draws = self.rng.random(self._undrawn_count).tolist()
-        loss, at = self.loss, 0
-        for arrival, sender, receivers, values in self._undrawn:
-            kept = [r for r, d in zip(receivers, draws[at : at + len(receivers)], strict=True) if d >= loss]
-            at += len(receivers)
-            if kept:
-                self._in_flight.append((arrival, sender, kept, values))
+        loss = self.loss
+        if min(draws) >= loss:  # nothing lost (the common case)
+            self._in_flight.extend(self._undrawn)
+        else:
+            at = 0
+            for arrival, sender, receivers, values in self._undrawn:
+                kept = [
+                    r for r, d in zip(receivers, draws[at : at + len(receivers)], strict=True) if d >= loss
+                ]
+                at += len(receivers)
+                if kept:
+                    self._in_flight.append((arrival, sender, kept, values))
         self._undrawn.clear()
         self._undrawn_count = 0
 
@@ -97,7 +106,10 @@ class TeamBlackboard:
         """What `receiver` knows of its mates at `cycle`: (sender, the cycle the message was sent,
         its values) for every mate present whose latest message is not stale, in mate order."""
         out = []
-        for sender, (arrival, values) in sorted(self._inbox[receiver].items()):
+        for sender, entry in enumerate(self._inbox[receiver]):
+            if entry is None:
+                continue
+            arrival, values = entry
             if cycle - arrival < self.stale_cycles and self.present[sender]:
                 out.append((sender, arrival - self.delay, values))
         return out
@@ -106,14 +118,10 @@ class TeamBlackboard:
         """The dynamic vectors of `receiver`: per public state, the values of its mates in mate order
         (what `heard` gives, without building its list)."""
         vectors: dict[str, list[float]] = {name: [] for name in self.names}
-        inbox = self._inbox[receiver]
-        if not inbox:
-            return vectors
         oldest, present = cycle - self.stale_cycles, self.present
-        for sender in sorted(inbox):
-            arrival, values = inbox[sender]
-            if arrival > oldest and present[sender]:
-                for name, value in values.items():
+        for sender, entry in enumerate(self._inbox[receiver]):
+            if entry is not None and entry[0] > oldest and present[sender]:
+                for name, value in entry[1].items():
                     vectors[name].append(value)
         return vectors
 
@@ -121,9 +129,9 @@ class TeamBlackboard:
         """The robot's states are not distributed any longer; what it sent is forgotten."""
         self.present[robot] = False
         for inbox in self._inbox:
-            inbox.pop(robot, None)
-        self._inbox[robot] = {}
+            inbox[robot] = None
+        self._inbox[robot] = [None] * self.members
 
     def join(self, robot: int) -> None:
         self.present[robot] = True
-        self._inbox[robot] = {}
+        self._inbox[robot] = [None] * self.members
