@@ -20,6 +20,7 @@ message of which cycle each robot takes: exactly what the in-process blackboard 
 from __future__ import annotations
 
 import contextlib
+import random
 import socket
 import struct
 import subprocess
@@ -52,10 +53,21 @@ class RobotProcessError(Exception):
 
 
 def _free_port() -> int:
-    # The robot binds it itself a moment later; SO_REUSEADDR there, and a clash is reported.
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+    """A loopback port for a robot's team listener, which the robot binds itself a moment later.
+
+    Taken below Linux's ephemeral range (32768 and up): the simulator's own listeners bind port 0,
+    and the kernel could hand one of them a port picked here before the robot binds it.
+    """
+    pick = random.SystemRandom()
+    for _ in range(200):
+        port = pick.randrange(20000, 32768)
+        with socket.socket() as s:
+            try:
+                s.bind(("127.0.0.1", port))
+            except OSError:
+                continue
+            return port
+    raise OSError("no free loopback port between 20000 and 32767 for a robot's team messages")
 
 
 def _listener() -> socket.socket:
