@@ -6,7 +6,9 @@ to the output folder the caller chooses.
 
 from dataclasses import dataclass
 
-__all__ = ["GeneratedFile"]
+from jinja2 import Environment, PackageLoader, StrictUndefined
+
+__all__ = ["GeneratedFile", "templates"]
 
 
 @dataclass(frozen=True)
@@ -15,3 +17,16 @@ class GeneratedFile:
 
     path: str
     content: str
+
+
+def templates(package: str, autoescape=False) -> Environment:
+    """The Jinja environment of a target's `templates/` folder: every name defined (StrictUndefined),
+    block tags on their own lines leave no blank lines, files end as their templates do."""
+    return Environment(
+        loader=PackageLoader(package, "templates"),
+        undefined=StrictUndefined,
+        trim_blocks=True,
+        lstrip_blocks=True,
+        keep_trailing_newline=True,
+        autoescape=autoescape,
+    )

@@ -11,13 +11,11 @@ from __future__ import annotations
 
 import re
 
-from jinja2 import Environment, PackageLoader, StrictUndefined
-
 from codegen import ir
 from codegen.comment import comment_lines
 from codegen.document import StateClass
 from codegen.mangle import static_names
-from codegen.targets import GeneratedFile
+from codegen.targets import GeneratedFile, templates
 from codegen.targets.cpp.printer import CppPrinter, cpp_type, float_literal, literal, zero
 from codegen.targets.python.printer import ident, parameter_value
 
@@ -27,14 +25,7 @@ __all__ = ["FLAGS", "cpp_type", "render"]
 FLAGS = ["-std=c++17", "-O2", "-ffp-contract=off", "-fno-builtin", "-fno-fast-math"]
 WARNINGS = ["-Wall", "-Wextra", "-Werror"]
 
-_env = Environment(
-    loader=PackageLoader("codegen.targets.cpp", "templates"),
-    undefined=StrictUndefined,
-    trim_blocks=True,
-    lstrip_blocks=True,
-    keep_trailing_newline=True,
-    autoescape=False,
-)
+_env = templates("codegen.targets.cpp")
 _SAFE_STRING = re.compile(r"^[A-Za-z0-9_.:\-]*$")
 
 

@@ -9,14 +9,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from jinja2 import Environment, PackageLoader, StrictUndefined, select_autoescape
+from jinja2 import Environment, select_autoescape
 from markupsafe import Markup
 
 from codegen import __version__, ir
 from codegen.document import ProcessorKind, StateClass
 from codegen.ir import Program
 from codegen.project import with_header
-from codegen.targets import GeneratedFile
+from codegen.targets import GeneratedFile, templates
 from codegen.targets.docs import diagram, latex, mathml
 from codegen.targets.protocol.layout import HEADER_SIZE
 from codegen.targets.protocol.layout import layout as protocol_layout
@@ -139,14 +139,7 @@ def _context(program: Program, layout: dict | None) -> dict:
 
 
 def _environment(autoescape: bool) -> Environment:
-    env = Environment(
-        loader=PackageLoader("codegen.targets.docs", "templates"),
-        undefined=StrictUndefined,
-        trim_blocks=True,
-        lstrip_blocks=True,
-        keep_trailing_newline=True,
-        autoescape=select_autoescape(["html.j2"]) if autoescape else False,
-    )
+    env = templates("codegen.targets.docs", select_autoescape(["html.j2"]) if autoescape else False)
     env.filters["md"] = _md
     env.filters["fence"] = _fence
     env.filters["range"] = _range

@@ -8,23 +8,14 @@ from __future__ import annotations
 
 import json
 
-from jinja2 import Environment, PackageLoader, StrictUndefined
-
 from codegen.ir import Program
 from codegen.project import with_header
-from codegen.targets import GeneratedFile
+from codegen.targets import GeneratedFile, templates
 from codegen.targets.protocol.layout import ProtocolLayout, layout, vectors
 
 __all__ = ["ProtocolLayout", "layout", "render"]
 
-_env = Environment(
-    loader=PackageLoader("codegen.targets.protocol", "templates"),
-    undefined=StrictUndefined,
-    trim_blocks=True,
-    lstrip_blocks=True,
-    keep_trailing_newline=True,
-    autoescape=False,
-)
+_env = templates("codegen.targets.protocol")
 # Only checked identifiers and numbers reach the codecs; a JSON string is a valid Python string.
 _env.filters["pystr"] = json.dumps
 _env.filters["json"] = json.dumps

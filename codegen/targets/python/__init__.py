@@ -16,26 +16,17 @@ import sys
 import tempfile
 from pathlib import Path
 
-from jinja2 import Environment, PackageLoader, StrictUndefined
-
 from codegen import ir
 from codegen.comment import comment_lines
 from codegen.document import StateClass
 from codegen.mangle import static_names
-from codegen.targets import GeneratedFile
+from codegen.targets import GeneratedFile, templates
 from codegen.targets.python.printer import PythonPrinter, float_literal, ident, literal, parameter_value, zero
 from codegen.types import Type
 
 __all__ = ["load_controller", "module_name", "monitor_table", "render"]
 
-_env = Environment(
-    loader=PackageLoader("codegen.targets.python", "templates"),
-    undefined=StrictUndefined,
-    trim_blocks=True,
-    lstrip_blocks=True,
-    keep_trailing_newline=True,
-    autoescape=False,
-)
+_env = templates("codegen.targets.python")
 # repr() of str, int, float, bool, None, lists, tuples and dicts of them is a Python literal that
 # evaluates to the same value: the one way model text (units, docs) enters code, not comments.
 _env.filters["pyrepr"] = repr
