@@ -36,7 +36,9 @@ class Diagnostic:
         fields = {k: v for k, v in where.items() if getattr(self, k) is None}
         return self.__class__(**{**asdict(self), **fields}) if fields else self
 
-    def __str__(self) -> str:
+    @property
+    def where(self) -> str:
+        """Where it is, for people: "processor goal_line, state phi, line 2:5" ("" when nowhere)."""
         where = []
         if self.processor:
             where.append(f"processor {self.processor}")
@@ -44,7 +46,10 @@ class Diagnostic:
             where.append(f"state {self.state}")
         if self.line is not None:
             where.append(f"line {self.line}" + (f":{self.column}" if self.column is not None else ""))
-        suffix = f" ({', '.join(where)})" if where else ""
+        return ", ".join(where)
+
+    def __str__(self) -> str:
+        suffix = f" ({self.where})" if self.where else ""
         return f"{self.severity} {self.code}: {self.message}{suffix}"
 
 

@@ -45,14 +45,7 @@ def check_model(path: Path) -> Any:
 
 
 def _problem(d) -> tuple[str, str]:
-    where = []
-    if d.processor:
-        where.append(f"processor {d.processor}")
-    if d.state:
-        where.append(f"state {d.state}")
-    if d.line is not None:
-        where.append(f"line {d.line}")
-    return ", ".join(where), f"{d.code}: {d.message}"
+    return d.where, f"{d.code}: {d.message}"
 
 
 class TargetUnavailable(Exception):
