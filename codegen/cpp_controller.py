@@ -189,6 +189,22 @@ class CppController:
         u, w, kick = self._UWK
         return act[u], act[w], act[kick]
 
+    def cycle_at(self, inputs: int, mates: Mapping | None, trace: int) -> tuple[float, float, float, dict]:
+        """step_at, public() and trace_at in one call into C++: (u, w, kick, public values)."""
+        self._put_mates(mates)
+        self._mirror_stale = True
+        mates_at, counts_at, act_at = self._addresses
+        self._fast_cycle_out(self._h, inputs, mates_at, counts_at, act_at, self._public_at, trace)
+        act, buf = self._act, self._public
+        u, w, kick = self._UWK
+        if self._PUBLIC_FLOAT:
+            public = dict(zip(self.PUBLIC, buf, strict=False))
+        else:
+            public = {
+                name: conv(v) for name, conv, v in zip(self.PUBLIC, self._PUBLIC_CONV, buf, strict=False)
+            }
+        return act[u], act[w], act[kick], public
+
     def trace_at(self, address: int) -> None:
         """trace() written as TRACE_SIZE float64s at `address` (a row of the trace recorder)."""
         self._fast_trace(self._h, address, self.TRACE_SIZE)
@@ -247,6 +263,8 @@ def controller_class(program: ir.Program, library: Path) -> type[CppController]:
     # The fast protocol's entry points take plain addresses (ints): no ctypes conversions per call.
     fast_cycle, fast_trace, fast_public = lib["ddc_cycle"], lib["ddc_trace"], lib["ddc_public_values"]
     fast_cycle.argtypes, fast_cycle.restype = [ctypes.c_void_p] * 5, ctypes.c_int
+    fast_cycle_out = lib["ddc_cycle_out"]
+    fast_cycle_out.argtypes, fast_cycle_out.restype = [ctypes.c_void_p] * 7, ctypes.c_int
     fast_trace.argtypes, fast_trace.restype = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int], ctypes.c_int
     fast_public.argtypes, fast_public.restype = fast_trace.argtypes, ctypes.c_int
     layout = program.trace_layout()
@@ -279,6 +297,7 @@ def controller_class(program: ir.Program, library: Path) -> type[CppController]:
         ),
         "_PUBLIC_FLOAT": all(s.type.base == "float" for s in program.public),
         "_fast_cycle": staticmethod(fast_cycle),
+        "_fast_cycle_out": staticmethod(fast_cycle_out),
         "_fast_trace": staticmethod(fast_trace),
         "_fast_public": staticmethod(fast_public),
     }

@@ -55,7 +55,9 @@ class FastController(Controller, Protocol):
     - `step_at(address, mates)`: one cycle reading that row at memory address `address` (the
       engine packs all robots' readings once per cycle, `SensorFrame.packed`), giving (u, w, kick);
     - `trace_at(address)`: what `trace()` would give, written as float64s at `address` (the
-      robot's row of the trace recorder), nothing returned.
+      robot's row of the trace recorder), nothing returned;
+    - optionally `cycle_at(inputs, mates, trace)`: step_at, public() and trace_at in one call,
+      giving (u, w, kick, public values); the engine prefers it.
     It must give exactly what `step` and `trace` give for the same readings."""
 
     FAST: bool
@@ -228,9 +230,16 @@ class Engine:
                         base = packed[layout] = frame.packed(*self._layouts[layout]).ctypes.data
                     board = boards[t]
                     try:
-                        row = ctrl.step_at(base + row_bytes * j, board.mates(i, k))
-                        board.publish(k, i, ctrl.public())
-                        ctrl.trace_at(trace_base + trace_offset)
+                        cycle_at = getattr(ctrl, "cycle_at", None)
+                        if cycle_at is not None:  # step, public values and trace in one call
+                            *row, public = cycle_at(
+                                base + row_bytes * j, board.mates(i, k), trace_base + trace_offset
+                            )
+                            board.publish(k, i, public)
+                        else:
+                            row = ctrl.step_at(base + row_bytes * j, board.mates(i, k))
+                            board.publish(k, i, ctrl.public())
+                            ctrl.trace_at(trace_base + trace_offset)
                     except Exception as error:
                         team = self.scenario.teams[t].name
                         raise ControllerFault(

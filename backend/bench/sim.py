@@ -78,9 +78,23 @@ class _TimedFast(_Timed):
         self.clock[0] += time.perf_counter() - start
 
 
+class _TimedCycle(_TimedFast):
+    """`_TimedFast` for a controller that also does a whole cycle in one call (`cycle_at`)."""
+
+    __slots__ = ()
+
+    def cycle_at(self, inputs, mates, trace):
+        start = time.perf_counter()
+        out = self.inner.cycle_at(inputs, mates, trace)
+        self.clock[0] += time.perf_counter() - start
+        return out
+
+
 def _timed(inner, clock: list[float]) -> _Timed:
     fast = getattr(inner, "FAST", False) and hasattr(inner, "step_at") and hasattr(inner, "trace_at")
-    return (_TimedFast if fast else _Timed)(inner, clock)
+    if not fast:
+        return _Timed(inner, clock)
+    return (_TimedCycle if hasattr(inner, "cycle_at") else _TimedFast)(inner, clock)
 
 
 def measure(controller: str, seconds: float = 20.0, scenario: str = "match-4v4") -> dict:

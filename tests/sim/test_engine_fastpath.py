@@ -88,8 +88,9 @@ def test_packed_rows_hold_each_robots_readings(tmp_path):
             assert packed[j, offset : offset + size].tolist() == expected, name
 
 
-def _faulty_factory(kind: str, robot: int, at: int):
-    """The C++ controllers of match-4v4, one of which goes wrong at cycle `at` on the fast path."""
+def _faulty_factory(kind: str, robot: int, at: int, path: str = "cycle_at"):
+    """The C++ controllers of match-4v4, one of which goes wrong at cycle `at` on the fast path
+    (`path`: the whole cycle in one call, or step_at + public + trace_at)."""
     path = scenario_path("match-4v4")
     scenario, field = load_scenario(path, {"seconds": 1.0})
     inner = controller_factory(scenario, path, "cpp")
@@ -120,6 +121,20 @@ def _faulty_factory(kind: str, robot: int, at: int):
                 if kind == "state" and cycles[0] > at:
                     np.frombuffer((ctypes.c_double * 3).from_address(address), dtype=np.float64)[2] = np.inf
 
+            def cycle_at(self, inputs, mates, trace):
+                u, w, kick, public = super().cycle_at(inputs, mates, trace)
+                cycles[0] += 1
+                if kind == "actuator" and cycles[0] > at:
+                    w = float("nan")
+                if kind == "raise" and cycles[0] > at:
+                    raise RuntimeError("boom")
+                if kind == "state" and cycles[0] > at:
+                    np.frombuffer((ctypes.c_double * 3).from_address(trace), dtype=np.float64)[2] = np.inf
+                return u, w, kick, public
+
+        if path == "step_at":
+            Faulty.cycle_at = None  # the engine falls back to step_at + public + trace_at
+
         faulty = Faulty()
         faulty.monitor = ctrl.monitor
         return faulty
@@ -127,11 +142,12 @@ def _faulty_factory(kind: str, robot: int, at: int):
     return scenario, field, factory
 
 
+@pytest.mark.parametrize("path", ["cycle_at", "step_at"])
 @pytest.mark.parametrize(
     ("kind", "what"), [("actuator", "actuator w"), ("raise", "raised RuntimeError: boom"), ("state", None)]
 )
-def test_faults_on_the_fast_path_name_robot_cycle_and_state(tmp_path, kind, what):
-    scenario, field, factory = _faulty_factory(kind, robot=5, at=7)
+def test_faults_on_the_fast_path_name_robot_cycle_and_state(tmp_path, kind, what, path):
+    scenario, field, factory = _faulty_factory(kind, robot=5, at=7, path=path)
     engine = Engine(scenario, field, factory, trace_path=tmp_path / "t.npz")
     assert engine._plan[5][3] is not None  # on the fast path
     result = engine.run()
@@ -144,3 +160,24 @@ def test_faults_on_the_fast_path_name_robot_cycle_and_state(tmp_path, kind, what
         assert fault.what == what
     trace = read_trace(tmp_path / "t.npz")
     assert len(trace["time"]) == 7 and np.isfinite(trace["states"][:, 5, :3]).all()
+
+
+def test_cycle_at_is_step_at_public_and_trace_at_in_one_call():
+    import numpy as np
+
+    from codegen.cpp_controller import load_cpp_controller
+    from sim.controllers import check_model, resolve_model
+
+    program = check_model(resolve_model("examples/field_player.yaml", None))
+    one, three = load_cpp_controller(program)(), load_cpp_controller(program)()
+    rng = np.random.default_rng(5)
+    width = sum(size for _, _, size in one.INPUT_LAYOUT)
+    for k in range(50):
+        inputs = rng.uniform(0.0, 3.0, width)
+        mates = {"ball_distance": list(rng.uniform(0, 5, k % 4)), "attacker": [True] * (k % 3)}
+        trace_one, trace_three = np.zeros(one.TRACE_SIZE), np.zeros(three.TRACE_SIZE)
+        *row, public = one.cycle_at(inputs.ctypes.data, mates, trace_one.ctypes.data)
+        assert tuple(row) == three.step_at(inputs.ctypes.data, mates)
+        assert public == three.public()
+        three.trace_at(trace_three.ctypes.data)
+        assert trace_one.tobytes() == trace_three.tobytes()

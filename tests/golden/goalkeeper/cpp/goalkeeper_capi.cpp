@@ -399,6 +399,16 @@ int ddc_cycle(void* h, const double* sensors, const double* mates, const int* co
     return 0;
 }
 
+// ddc_cycle, then the public values into public_out[0 .. N_PUBLIC) and the trace into
+// trace_out[0 .. TRACE_SIZE) where those are not NULL: a simulator's whole cycle in one call.
+int ddc_cycle_out(void* h, const double* sensors, const double* mates, const int* counts, double* actuators,
+                  double* public_out, double* trace_out) {
+    ddc_cycle(h, sensors, mates, counts, actuators);
+    if (public_out != nullptr) ddc_public_values(h, public_out, N_PUBLIC);
+    if (trace_out != nullptr) dd_model::dd_trace(state(h), trace_out);
+    return 0;
+}
+
 int ddc_actuator_count(void) { return N_ACTUATORS; }
 const char* ddc_actuator_name(int i) { return (i >= 0 && i < N_ACTUATORS) ? ACTUATORS[i] : nullptr; }
 int ddc_get_actuators(void* h, double* out, int cap) {
