@@ -241,10 +241,7 @@ class Engine:
                             board.publish(k, i, ctrl.public())
                             ctrl.trace_at(trace_base + trace_offset)
                     except Exception as error:
-                        team = self.scenario.teams[t].name
-                        raise ControllerFault(
-                            team, i, k, k * self.dt, f"raised {type(error).__name__}: {error}"
-                        ) from error
+                        raise self._raised(t, i, k, error) from error
                     if not (isfinite(row[0]) and isfinite(row[1]) and isfinite(row[2])):
                         self._actuator_fault(t, i, k, row)
                     values = None  # already in the trace row
@@ -294,13 +291,15 @@ class Engine:
             team = self.scenario.teams[t].name
             raise ControllerFault(team, i, k, k * self.dt, f"actuator {missing.args[0]} missing") from None
         except Exception as error:
-            team = self.scenario.teams[t].name
-            raise ControllerFault(
-                team, i, k, k * self.dt, f"raised {type(error).__name__}: {error}"
-            ) from error
+            raise self._raised(t, i, k, error) from error
         if not (isfinite(row[0]) and isfinite(row[1]) and isfinite(row[2])):
             self._actuator_fault(t, i, k, row)
         return row, values
+
+    def _raised(self, t: int, i: int, k: int, error: Exception) -> ControllerFault:
+        """The fault of a controller whose call raised `error` (both the generic and the fast path)."""
+        team = self.scenario.teams[t].name
+        return ControllerFault(team, i, k, k * self.dt, f"raised {type(error).__name__}: {error}")
 
     def _actuator_fault(self, t: int, i: int, k: int, row) -> None:
         name = next(n for n, v in zip(ACTUATORS, row, strict=True) if not math.isfinite(v))
