@@ -4,10 +4,10 @@
 interface as the generated Python `Controller`: `(params)`, `reset()`, `step(sensors, mates)`,
 `get`/`set`, `set_param`/`params`, `public()`, `trace()`, `MONITOR`, `cycle_count`.
 
-For the simulator it also offers the engine's fast protocol (docs/simulator.md, Controllers):
-`INPUT_LAYOUT` (the sensors as one flat float64 row), `step_at(address, mates)` (a cycle from a
-row of packed sensor values at a memory address, giving (u, w, kick)) and `trace_at(address)`
-(the trace written straight into the trace recorder's row): no Python work per sensor value.
+For the simulator it also offers what the engine's native team stage needs (docs/simulator.md,
+Controllers): `INPUT_LAYOUT` (the sensors as one flat float64 row) and `native_member()` (the
+handle, the address of `ddc_cycle_out` and the buffers), so that the simulator's kernel runs the
+cycles itself: no Python work per robot and cycle.
 """
 
 from __future__ import annotations
@@ -101,10 +101,8 @@ class CppController:
         self._mates = (_D * max(1, len(self.PUBLIC) * self.TEAM_SIZE))()
         self._counts = (ctypes.c_int * max(1, len(self.PUBLIC)))()
         self._public = (_D * max(1, len(self.PUBLIC)))()
+        self._mirrored = 0  # the cycle count at which _sensors mirrored the model's sensors
         self._get_sensors()
-        self._mirror_stale = False  # True after step_at: _sensors no longer mirrors the model
-        self._addresses = tuple(ctypes.addressof(b) for b in (self._mates, self._counts, self._act))
-        self._public_at = ctypes.addressof(self._public)
         for name, value in (params or {}).items():
             self.set_param(name, value)
 
@@ -117,7 +115,6 @@ class CppController:
     def reset(self) -> None:
         self._lib.ddc_reset(self._h)
         self._get_sensors()
-        self._mirror_stale = False
 
     def _get_sensors(self) -> None:
         # The sensor buffer mirrors the model's sensors, so that a missing sensor keeps its value.
@@ -125,6 +122,7 @@ class CppController:
         for name, (offset, size) in self._SENSOR_SPANS.items():
             at = ctypes.cast(base + 8 * offset, _PD)
             self._lib.ddc_get(self._h, self._SLOTS[name], at, size)
+        self._mirrored = self.cycle_count
 
     @property
     def cycle_count(self) -> int:
@@ -138,9 +136,8 @@ class CppController:
             raise ValueError(f"cannot set slot {slot}")
 
     def step(self, sensors: Mapping, mates: Mapping | None = None) -> dict[str, float]:
-        if self._mirror_stale:
+        if self.cycle_count != self._mirrored:  # cycles ran without step (native_member)
             self._get_sensors()
-            self._mirror_stale = False
         buf, spans = self._sensors, self._SENSOR_SPANS
         for name, value in sensors.items():
             span = spans.get(name)
@@ -156,6 +153,7 @@ class CppController:
                 buf[offset : offset + size] = flat
         self._put_mates(mates)
         self._lib.ddc_cycle(self._h, buf, self._mates, self._counts, self._act)
+        self._mirrored += 1
         act = self._act
         return {name: act[i] for i, name in enumerate(self.ACTUATORS)}
 
@@ -176,38 +174,26 @@ class CppController:
                 counts[i] = len(values)
                 mbuf[i * team : i * team + len(values)] = values
 
-    def step_at(self, inputs: int, mates: Mapping | None = None) -> tuple[float, float, float]:
-        """One cycle with every sensor value from `_N_SENSOR_VALUES` float64s at address `inputs`
-        (laid out as INPUT_LAYOUT says); (u, w, kick). Only for models with those three actuators
-        (`FAST` is True); the same result as `step` with the same values."""
-        self._put_mates(mates)
-        self._mirror_stale = True
-        h = self._h
-        mates_at, counts_at, act_at = self._addresses
-        self._fast_cycle(h, inputs, mates_at, counts_at, act_at)
-        act = self._act
+    def native_member(self) -> dict[str, int]:
+        """What the simulator's kernel needs to run this controller's cycles itself (`TeamMember` of
+        sim/native/board.cpp): the handle, the address of the library's `ddc_cycle_out`, the
+        buffers for the mates' values (public state i at i * TEAM_SIZE), their counts, the
+        actuators and the public values, and the actuator indices of u, w and kick. Only for
+        models with those three actuators (`FAST`); the next `step` sees those cycles."""
         u, w, kick = self._UWK
-        return act[u], act[w], act[kick]
-
-    def cycle_at(self, inputs: int, mates: Mapping | None, trace: int) -> tuple[float, float, float, dict]:
-        """step_at, public() and trace_at in one call into C++: (u, w, kick, public values)."""
-        self._put_mates(mates)
-        self._mirror_stale = True
-        mates_at, counts_at, act_at = self._addresses
-        self._fast_cycle_out(self._h, inputs, mates_at, counts_at, act_at, self._public_at, trace)
-        act, buf = self._act, self._public
-        u, w, kick = self._UWK
-        if self._PUBLIC_FLOAT:
-            public = dict(zip(self.PUBLIC, buf, strict=False))
-        else:
-            public = {
-                name: conv(v) for name, conv, v in zip(self.PUBLIC, self._PUBLIC_CONV, buf, strict=False)
-            }
-        return act[u], act[w], act[kick], public
-
-    def trace_at(self, address: int) -> None:
-        """trace() written as TRACE_SIZE float64s at `address` (a row of the trace recorder)."""
-        self._fast_trace(self._h, address, self.TRACE_SIZE)
+        return {
+            "handle": self._h,
+            "cycle": self._CYCLE_OUT,
+            "mates": ctypes.addressof(self._mates),
+            "counts": ctypes.addressof(self._counts),
+            "actuators": ctypes.addressof(self._act),
+            "public_values": ctypes.addressof(self._public),
+            "n_public": len(self.PUBLIC),
+            "team_size": self.TEAM_SIZE,
+            "u": u,
+            "w": w,
+            "kick": kick,
+        }
 
     def get(self, name: str):
         slot = self._SLOTS[name]
@@ -236,7 +222,7 @@ class CppController:
 
     def public(self) -> dict:
         n, buf = len(self.PUBLIC), self._public
-        self._fast_public(self._h, self._public_at, n)
+        self._fast_public(self._h, ctypes.addressof(buf), n)
         if self._PUBLIC_FLOAT:
             return dict(zip(self.PUBLIC, buf, strict=False))
         # (what _unflat gives for a scalar: float, int or bool of the value)
@@ -260,13 +246,10 @@ class CppController:
 def controller_class(program: ir.Program, library: Path) -> type[CppController]:
     """A CppController subclass for `program` compiled into `library`."""
     lib = open_library(library)
-    # The fast protocol's entry points take plain addresses (ints): no ctypes conversions per call.
-    fast_cycle, fast_trace, fast_public = lib["ddc_cycle"], lib["ddc_trace"], lib["ddc_public_values"]
-    fast_cycle.argtypes, fast_cycle.restype = [ctypes.c_void_p] * 5, ctypes.c_int
-    fast_cycle_out = lib["ddc_cycle_out"]
-    fast_cycle_out.argtypes, fast_cycle_out.restype = [ctypes.c_void_p] * 7, ctypes.c_int
-    fast_trace.argtypes, fast_trace.restype = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int], ctypes.c_int
-    fast_public.argtypes, fast_public.restype = fast_trace.argtypes, ctypes.c_int
+    # public() takes plain addresses (ints): no ctypes conversions per call.
+    fast_public = lib["ddc_public_values"]
+    fast_public.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int]
+    fast_public.restype = ctypes.c_int
     layout = program.trace_layout()
     slots = {t.name: i for i, t in enumerate(layout)}
     sensors = {s.name for s in program.states_of(StateClass.SENSOR)}
@@ -296,9 +279,7 @@ def controller_class(program: ir.Program, library: Path) -> type[CppController]:
             {"float": float, "int": int, "bool": bool}[s.type.base] for s in program.public
         ),
         "_PUBLIC_FLOAT": all(s.type.base == "float" for s in program.public),
-        "_fast_cycle": staticmethod(fast_cycle),
-        "_fast_cycle_out": staticmethod(fast_cycle_out),
-        "_fast_trace": staticmethod(fast_trace),
+        "_CYCLE_OUT": ctypes.cast(lib["ddc_cycle_out"], ctypes.c_void_p).value,
         "_fast_public": staticmethod(fast_public),
     }
     actuators = attrs["ACTUATORS"]

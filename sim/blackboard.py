@@ -135,3 +135,100 @@ class TeamBlackboard:
     def join(self, robot: int) -> None:
         self.present[robot] = True
         self._inbox[robot] = [None] * self.members
+
+
+class NativeBlackboard:
+    """TeamBlackboard in the native kernel (sim/native/board.cpp), the same messages, losses and
+    vectors; the engine drives a team of compiled controllers through it in one call per cycle
+    (`dds_team_cycle`). Public values are stored as float64 (what a compiled controller reads)."""
+
+    def __init__(
+        self,
+        members: int,
+        cycle: float,
+        latency: float = 0.0,
+        loss: float = 0.0,
+        rng: np.random.Generator | None = None,
+        stale: float = 0.5,
+    ):
+        from sim import native
+
+        self._lib = lib = native.library()
+        self.members = members
+        self.delay = max(1, round(latency / cycle))
+        self.loss = loss
+        self.stale_cycles = max(1, round(stale / cycle))
+        self.rng = rng if rng is not None else np.random.default_rng(0)
+        self.present = [True] * members
+        self.names: list[str] = []
+        self.index: dict[str, int] = {}  # name -> its column in the messages
+        self.address = lib.dds_board_new(members, self.delay, loss, self.stale_cycles)
+        if not self.address:
+            raise MemoryError("dds_board_new failed")
+        self._free = lib.dds_board_free
+        self._senders = np.zeros(max(1, members), dtype=np.int32)
+        self._sent = np.zeros(max(1, members), dtype=np.int32)
+
+    def __del__(self):
+        if getattr(self, "address", None):
+            self._free(self.address)
+            self.address = None
+
+    def declare(self, names) -> None:
+        for name in names:
+            if name not in self.index:
+                self.index[name] = len(self.names)
+                self.names.append(name)
+        self._lib.dds_board_names(self.address, len(self.names))
+
+    def columns(self, names) -> np.ndarray:
+        """The message columns of `names` (declared now if new), as the int32 array the kernel takes."""
+        self.declare(names)
+        return np.array([self.index[name] for name in names], dtype=np.int32)
+
+    def publish(self, cycle: int, sender: int, values: Mapping[str, float]) -> None:
+        if not self.present[sender] or not values:
+            return
+        columns = self.columns(values)
+        row = np.array([float(v) for v in values.values()])
+        self._lib.dds_board_publish(
+            self.address, cycle, sender, columns.ctypes.data, row.ctypes.data, len(row)
+        )
+
+    def deliver(self, cycle: int) -> None:
+        """Messages due by `cycle` arrive (with the loss draws of what was sent, made here)."""
+        count = self._lib.dds_board_undrawn(self.address)
+        draws = self.rng.random(count) if count else None
+        self._lib.dds_board_deliver(self.address, cycle, None if draws is None else draws.ctypes.data)
+
+    def mates(self, receiver: int, cycle: int) -> dict[str, list[float]]:
+        n, cap = len(self.names), max(1, self.members)
+        columns = np.arange(n, dtype=np.int32)
+        values = np.zeros((max(1, n), cap))
+        counts = np.zeros(max(1, n), dtype=np.int32)
+        self._lib.dds_board_mates(
+            self.address, receiver, cycle, columns.ctypes.data, n, cap, values.ctypes.data, counts.ctypes.data
+        )
+        return {name: values[i, : counts[i]].tolist() for i, name in enumerate(self.names)}
+
+    def heard(self, receiver: int, cycle: int) -> list[tuple[int, int, dict[str, float]]]:
+        lib, n = self._lib, len(self.names)
+        count = lib.dds_board_heard(
+            self.address, receiver, cycle, self._senders.ctypes.data, self._sent.ctypes.data
+        )
+        values, has = np.zeros(max(1, n)), np.zeros(max(1, n), dtype=np.uint8)
+        out = []
+        for sender, sent in zip(self._senders[:count].tolist(), self._sent[:count].tolist(), strict=True):
+            lib.dds_board_message(self.address, receiver, sender, values.ctypes.data, has.ctypes.data, n)
+            out.append(
+                (sender, sent, {name: float(values[i]) for i, name in enumerate(self.names) if has[i]})
+            )
+        return out
+
+    def leave(self, robot: int) -> None:
+        self.present[robot] = False
+        self._lib.dds_board_leave(self.address, robot)
+
+    def join(self, robot: int) -> None:
+        self.present[robot] = True
+        self._lib.dds_board_join(self.address, robot)

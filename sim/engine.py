@@ -5,6 +5,7 @@ C++ through ctypes, or a plain class in a test); the engine gets them from a fac
 `controller_factory(team, robot_index)` given by the caller, one per robot.
 """
 
+import ctypes
 import math
 import time as clock
 from collections.abc import Callable, Mapping, Sequence
@@ -16,7 +17,8 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from sim.blackboard import TeamBlackboard
+from sim import native
+from sim.blackboard import NativeBlackboard, TeamBlackboard
 from sim.field import Field
 from sim.noise import generators
 from sim.platform import RobotPlatform, load_platform
@@ -47,25 +49,24 @@ class Controller(Protocol):
     def trace(self) -> Sequence[float]: ...
 
 
-class FastController(Controller, Protocol):
-    """The optional fast protocol (the compiled C++ controllers offer it): the engine uses it when
-    `FAST` is true and the sensor frame has every sensor of `INPUT_LAYOUT`.
+class NativeController(Controller, Protocol):
+    """What a compiled controller offers so that the simulator's kernel runs it (the C++
+    controllers do): the engine runs a team whose controllers all offer it, on the native kernel,
+    in one call per cycle (`dds_team_cycle`: blackboard, controller cycles, commands), when the
+    sensor frame has every sensor of `INPUT_LAYOUT`.
 
-    - `INPUT_LAYOUT`: the sensors as one flat float64 row, (name, offset, size) per sensor;
-    - `step_at(address, mates)`: one cycle reading that row at memory address `address` (the
-      engine packs all robots' readings once per cycle, `SensorFrame.packed`), giving (u, w, kick);
-    - `trace_at(address)`: what `trace()` would give, written as float64s at `address` (the
-      robot's row of the trace recorder), nothing returned;
-    - optionally `cycle_at(inputs, mates, trace)`: step_at, public() and trace_at in one call,
-      giving (u, w, kick, public values); the engine prefers it.
-    It must give exactly what `step` and `trace` give for the same readings."""
+    - `INPUT_LAYOUT`: the sensors as one flat float64 row, (name, offset, size) per sensor (the
+      engine packs every robot's readings into a buffer of such rows each cycle);
+    - `native_member()`: the fields of `TeamMember` in sim/native/board.cpp that the controller
+      owns (its handle, the address of its `ddc_cycle_out`, its buffers, the actuator indices of
+      u, w and kick).
+    It must give exactly what `step`, `public` and `trace` give for the same readings and mates."""
 
     FAST: bool
     INPUT_LAYOUT: tuple[tuple[str, int, int], ...]
+    PUBLIC: tuple[str, ...]
 
-    def step_at(self, inputs: int, mates: Mapping[str, Sequence[float]] | None) -> tuple: ...
-
-    def trace_at(self, address: int) -> None: ...
+    def native_member(self) -> dict[str, int]: ...
 
 
 ControllerFactory = Callable[[TeamEntry, int], Controller]
@@ -146,36 +147,33 @@ class Engine:
             self.world, streams["sensors"] if scenario.noise else None, self.platform.vision
         )
         self.referee = Referee(self.world)
-        c = scenario.comm
-        self.blackboards = [
-            TeamBlackboard(len(team.robots), self.dt, c.latency, c.loss, streams["comm"], c.stale)
-            for team in scenario.teams
-        ]
-        for (t, i, _), active in zip(self.robots, self.world.active, strict=True):
-            if not active:
-                self.blackboards[t].leave(i)
         self.controllers = [controller_factory(scenario.teams[t], i) for t, i, _ in self.robots]
-        for (t, _, _), ctrl in zip(self.robots, self.controllers, strict=True):
+        for ctrl in self.controllers:
             ctrl.reset()
-            self.blackboards[t].declare(ctrl.public())
         widths = [len(ctrl.trace()) for ctrl in self.controllers]
         self.writer = TraceWriter(self.total_cycles, len(self.robots), widths, len(field.goals))
         self._state_columns = np.arange(self.writer.states.shape[2]) < np.array(widths)[:, None]
         frame_names = set(self.sensors.names)
-        self._fast = [_fast_input(ctrl, frame_names) for ctrl in self.controllers]
-        states = self.writer.states  # preallocated, never replaced: the fast path writes into it
-        self._states_address = states.ctypes.data
-        self._states_cycle = states.strides[0]
-        # Input layouts by number (a layout is a long tuple: hashing it per robot costs too much).
-        self._layouts = list(dict.fromkeys(f for f in self._fast if f is not None))
-        self._packed_none = [None] * len(self._layouts)
-        self._plan = [
-            (ctrl, t, i, None if f is None else (self._layouts.index(f), 8 * f[1]), j * states.strides[1])
-            for j, ((t, i, _), ctrl, f) in enumerate(
-                zip(self.robots, self.controllers, self._fast, strict=True)
+        c = scenario.comm
+        self.blackboards: list[TeamBlackboard | NativeBlackboard] = []
+        self._teams: list[_Team] = []
+        for t, team in enumerate(scenario.teams):
+            members = [j for j, (tj, _, _) in enumerate(self.robots) if tj == t]
+            layouts = [_native_input(self.controllers[j], frame_names) for j in members]
+            on_kernel = bool(members) and native.enabled() and all(f is not None for f in layouts)
+            kind = NativeBlackboard if on_kernel else TeamBlackboard
+            board = kind(len(team.robots), self.dt, c.latency, c.loss, streams["comm"], c.stale)
+            for j in members:
+                board.declare(self.controllers[j].public())
+                if not self.world.active[j]:
+                    board.leave(self.robots[j][1])
+            self.blackboards.append(board)
+            self._teams.append(
+                _Team(t, members[0] if members else 0, len(members), layouts if on_kernel else None)
             )
-        ]
-        self._finite = np.empty(states.shape[1:], dtype=bool)
+        self._command = np.zeros((len(self.robots), 3))  # (u, w, kick) per robot, filled in place
+        self._native = _NativeStage(self) if any(team.layouts for team in self._teams) else None
+        self._finite = np.empty(self.writer.states.shape[1:], dtype=bool)
         self._checked: tuple[bytes, np.ndarray] | None = None
         self.teams_scored = [g.defended_by for g in field.goals]
         self.shots: ShotRunner | None = None
@@ -187,7 +185,6 @@ class Engine:
         self.cycle = 0
         self.fault: ControllerFault | None = None
         self.frame = None
-        self._command = np.zeros((len(self.robots), 3))
         self._wall = 0.0
 
     @property
@@ -200,58 +197,27 @@ class Engine:
         if self.finished:
             return False
         w, k = self.world, self.cycle
+        if k >= self.writer.capacity:  # (the native stage writes its trace rows in place)
+            raise IndexError("trace is full")
         self._join_and_leave(k * self.dt)
         for board in self.blackboards:
             board.deliver(k)
         self.frame = frame = self.sensors.read()  # kept for viewers (laser rays)
-        readings = None  # per-robot dictionaries, only built for controllers without the fast path
-        packed = self._packed_none.copy()  # per input layout, the address of the packed readings
-        fast_ok = k < self.writer.capacity  # (the fast path writes its trace row in place)
-        trace_base = self._states_address + k * self._states_cycle
-        boards, plan = self.blackboards, self._plan
-        states = []
-        rows = []  # one numpy assignment for all commands: a row at a time costs more than the rest
-        for j, active in enumerate(w.active.tolist()):
-            if not active:
-                states.append(None)
-                rows.append(IDLE)
-                continue
-            ctrl, t, i, fast, trace_offset = plan[j]
-            try:
-                if fast is None or not fast_ok:
-                    if readings is None:
-                        readings = frame.robots(lists=True)  # lists: the controllers convert them faster
-                    row, values = self._run_controller(j, t, i, readings[j], k)
-                else:
-                    # The fast protocol (FastController), inline: this loop runs 8 times a cycle.
-                    layout, row_bytes = fast
-                    base = packed[layout]
-                    if base is None:
-                        base = packed[layout] = frame.packed(*self._layouts[layout]).ctypes.data
-                    board = boards[t]
-                    try:
-                        cycle_at = getattr(ctrl, "cycle_at", None)
-                        if cycle_at is not None:  # step, public values and trace in one call
-                            *row, public = cycle_at(
-                                base + row_bytes * j, board.mates(i, k), trace_base + trace_offset
-                            )
-                            board.publish(k, i, public)
-                        else:
-                            row = ctrl.step_at(base + row_bytes * j, board.mates(i, k))
-                            board.publish(k, i, ctrl.public())
-                            ctrl.trace_at(trace_base + trace_offset)
-                    except Exception as error:
-                        raise self._raised(t, i, k, error) from error
-                    if not (isfinite(row[0]) and isfinite(row[1]) and isfinite(row[2])):
-                        self._actuator_fault(t, i, k, row)
-                    values = None  # already in the trace row
-            except ControllerFault as fault:
-                self.fault = fault
-                return False
-            rows.append(row)
-            states.append(values)
-        command = self._command
-        command[:] = rows
+        if self._native is not None:
+            self._native.pack(frame)
+        states: list = [None] * w.n
+        try:
+            readings = None  # per-robot dictionaries, only built for the teams off the kernel
+            for team in self._teams:
+                if team.layouts is not None:
+                    self._native.run(team, k)
+                    continue
+                if readings is None:
+                    readings = frame.robots(lists=True)  # lists: the controllers convert them faster
+                self._run_team(team, readings, states, k)
+        except ControllerFault as fault:
+            self.fault = fault
+            return False
         score = [self.referee.score[name] for name in self.teams_scored]
         self.writer.record(k * self.dt, w.pose, w.ball, w.active, score, states)
         # States are checked on the recorded row, all robots at once (the padding is not looked at):
@@ -262,7 +228,7 @@ class Engine:
             bad = ~np.isfinite(self.writer.states[k]) & self._state_columns & w.active[:, None]
             self.fault = self._state_fault(bad, k)
             return False
-        w.step(command)
+        w.step(self._command)
         event = self.referee.observe()
         if self.shots is not None:
             if self.shots.update(event):
@@ -273,6 +239,19 @@ class Engine:
                 self.sensors.reset_odometry()
         self.cycle += 1
         return True
+
+    def _run_team(self, team: "_Team", readings: list[dict], states: list, k: int) -> None:
+        """The generic path of a team: step, public and trace of each robot through Python."""
+        rows = []  # one numpy assignment for all commands: a row at a time costs more
+        active = self.world.active
+        for j in range(team.start, team.start + team.size):
+            if not active[j]:
+                rows.append(IDLE)
+                continue
+            row, states[j] = self._run_controller(j, team.index, self.robots[j][1], readings[j], k)
+            rows.append(row)
+        if rows:
+            self._command[team.start : team.start + team.size] = rows
 
     def _run_controller(self, j: int, t: int, i: int, reading: dict, k: int):
         ctrl = self.controllers[j]
@@ -291,15 +270,13 @@ class Engine:
             team = self.scenario.teams[t].name
             raise ControllerFault(team, i, k, k * self.dt, f"actuator {missing.args[0]} missing") from None
         except Exception as error:
-            raise self._raised(t, i, k, error) from error
+            team = self.scenario.teams[t].name
+            raise ControllerFault(
+                team, i, k, k * self.dt, f"raised {type(error).__name__}: {error}"
+            ) from error
         if not (isfinite(row[0]) and isfinite(row[1]) and isfinite(row[2])):
             self._actuator_fault(t, i, k, row)
         return row, values
-
-    def _raised(self, t: int, i: int, k: int, error: Exception) -> ControllerFault:
-        """The fault of a controller whose call raised `error` (both the generic and the fast path)."""
-        team = self.scenario.teams[t].name
-        return ControllerFault(team, i, k, k * self.dt, f"raised {type(error).__name__}: {error}")
 
     def _actuator_fault(self, t: int, i: int, k: int, row) -> None:
         name = next(n for n, v in zip(ACTUATORS, row, strict=True) if not math.isfinite(v))
@@ -396,9 +373,74 @@ class Engine:
         return self.writer.save(path, team_of_robot, meta)
 
 
-def _fast_input(ctrl: Any, frame_names: set[str]) -> tuple | None:
-    """(input layout, row width) when the engine can drive `ctrl` through the fast protocol."""
-    if not getattr(ctrl, "FAST", False) or not hasattr(ctrl, "step_at") or not hasattr(ctrl, "trace_at"):
+@dataclass
+class _Team:
+    """A team's robots in world order (start .. start + size) and, when the native kernel runs
+    them, the input layout and row width of each (None: the generic path)."""
+
+    index: int
+    start: int
+    size: int
+    layouts: list[tuple] | None
+
+
+class _NativeStage:
+    """The teams of compiled controllers on the native kernel: every robot's readings packed into a
+    persistent buffer per input layout, and per team one `dds_team_cycle` call per cycle."""
+
+    def __init__(self, engine: "Engine"):
+        self.engine = engine
+        self._lib = native.library()
+        world, states = engine.world, engine.writer.states
+        # States, commands and the active flags stay where they are: their addresses are taken once.
+        self._keep = (states, engine._command, world.active)
+        teams = [team for team in engine._teams if team.layouts is not None]
+        shapes = dict.fromkeys(f for team in teams for f in team.layouts)
+        self.buffers = {(layout, width): np.zeros((world.n, width)) for layout, width in shapes}
+        self._members: dict[int, tuple] = {}
+        for team in teams:
+            board = engine.blackboards[team.index]
+            members = (native.TeamMember * team.size)()
+            names = []
+            for m, j in enumerate(range(team.start, team.start + team.size)):
+                ctrl = engine.controllers[j]
+                layout, width = team.layouts[m]
+                buffer = self.buffers[(layout, width)]
+                names.append(board.columns(ctrl.PUBLIC))
+                fields = ctrl.native_member()
+                fields["inputs"] = buffer.ctypes.data + j * buffer.strides[0]
+                fields["trace"] = states.ctypes.data + j * states.strides[1]
+                fields["names"] = names[-1].ctypes.data
+                for name, value in fields.items():
+                    setattr(members[m], name, value)
+            self._members[team.index] = (
+                board.address,
+                ctypes.addressof(members),
+                members,
+                names,
+                world.active.ctypes.data + team.start * world.active.strides[0],
+                engine._command.ctypes.data + team.start * engine._command.strides[0],
+            )
+        self._trace_stride = states.strides[0]
+
+    def pack(self, frame) -> None:
+        for (layout, _), buffer in self.buffers.items():
+            buffer[...] = frame.packed(layout, buffer.shape[1])
+
+    def run(self, team: _Team, k: int) -> None:
+        engine = self.engine
+        if engine.world.active is not self._keep[2]:
+            raise RuntimeError("world.active was replaced: the native stage holds its address")
+        board, members, *_, active, commands = self._members[team.index]
+        bad = self._lib.dds_team_cycle(board, k, members, team.size, active, self._trace_stride, commands)
+        if bad >= 0:
+            j = team.start + bad
+            engine._actuator_fault(team.index, engine.robots[j][1], k, engine._command[j].tolist())
+
+
+def _native_input(ctrl: Any, frame_names: set[str]) -> tuple | None:
+    """(input layout, row width) when the native kernel can run `ctrl` (NativeController)."""
+    if not getattr(ctrl, "FAST", False) or not hasattr(ctrl, "native_member"):
         return None
     layout = tuple((str(name), int(offset), int(size)) for name, offset, size in ctrl.INPUT_LAYOUT)
     if not all(name in frame_names for name, _, _ in layout):

@@ -7,9 +7,11 @@ paper's goal keeper against the keeper that stands still, on sim/scenarios/penal
 
 Targets (issue 4): on one core, at the 20 ms cycle, >= 30 x real time with the generated Python
 controllers and >= 150 x with the compiled C++ ones. The time of a cycle is split into the world
-(physics and referee), the sensors (ray casting, vision, odometry), the readings (the per-robot dictionaries of the sensors),
-the controllers (their `step`, `public` and `trace` calls) and the rest of the engine
-(team communication, fault checks, trace recording).
+(physics and referee), the sensors (ray casting, vision, odometry), the readings (the per-robot
+dictionaries of the sensors, or the packed rows of the native stage), the controllers (their
+cycles with their mates' and public values) and the rest of the engine (message delivery, fault
+checks, trace recording); the split comes from a second, instrumented run, the headline from a
+plain one.
 """
 
 from __future__ import annotations
@@ -23,111 +25,26 @@ from sim.controllers import controller_factory
 from sim.document import ScenarioError
 from sim.engine import Engine
 from sim.scenario import load_scenario, scenario_path
+from sim.sensors import SensorFrame
 
 TARGETS = {"python": 30.0, "cpp": 150.0}
 
 
-class _Timed:
-    """A controller whose calls are timed; the engine cannot tell it from the controller itself."""
-
-    __slots__ = ("clock", "inner", "monitor")
-
-    def __init__(self, inner, clock: list[float]):
-        self.inner, self.clock, self.monitor = inner, clock, getattr(inner, "monitor", None)
-
-    def reset(self):
-        self.inner.reset()
-
-    def step(self, sensors, mates):
-        start = time.perf_counter()
-        out = self.inner.step(sensors, mates)
-        self.clock[0] += time.perf_counter() - start
-        return out
-
-    def public(self):
-        start = time.perf_counter()
-        out = self.inner.public()
-        self.clock[0] += time.perf_counter() - start
-        return out
-
-    def trace(self):
-        start = time.perf_counter()
-        out = self.inner.trace()
-        self.clock[0] += time.perf_counter() - start
-        return out
-
-
-class _TimedFast(_Timed):
-    """`_Timed` for a controller with the engine's fast protocol (sim.engine.FastController)."""
-
-    __slots__ = ("FAST", "INPUT_LAYOUT")
-
-    def __init__(self, inner, clock: list[float]):
-        super().__init__(inner, clock)
-        self.FAST, self.INPUT_LAYOUT = inner.FAST, inner.INPUT_LAYOUT
-
-    def step_at(self, inputs, mates):
-        start = time.perf_counter()
-        out = self.inner.step_at(inputs, mates)
-        self.clock[0] += time.perf_counter() - start
-        return out
-
-    def trace_at(self, address):
-        start = time.perf_counter()
-        self.inner.trace_at(address)
-        self.clock[0] += time.perf_counter() - start
-
-
-class _TimedCycle(_TimedFast):
-    """`_TimedFast` for a controller that also does a whole cycle in one call (`cycle_at`)."""
-
-    __slots__ = ()
-
-    def cycle_at(self, inputs, mates, trace):
-        start = time.perf_counter()
-        out = self.inner.cycle_at(inputs, mates, trace)
-        self.clock[0] += time.perf_counter() - start
-        return out
-
-
-def _timed(inner, clock: list[float]) -> _Timed:
-    fast = getattr(inner, "FAST", False) and hasattr(inner, "step_at") and hasattr(inner, "trace_at")
-    if not fast:
-        return _Timed(inner, clock)
-    return (_TimedCycle if hasattr(inner, "cycle_at") else _TimedFast)(inner, clock)
-
-
 def measure(controller: str, seconds: float = 20.0, scenario: str = "match-4v4") -> dict:
-    """Microseconds per cycle of the match with `controller` ("python" or "cpp") for every team."""
+    """Microseconds per cycle of the match with `controller` ("python" or "cpp") for every team: the
+    whole cycle from a plain run, and its split from a second, instrumented run (whose timers cost
+    a little: `split_us_per_cycle` is that run's cycle)."""
     path = scenario_path(scenario)
     loaded, field = load_scenario(path, {"seconds": seconds})
     factory = controller_factory(loaded, path, controller)
-    clocks = {"world": [0.0], "sensors": [0.0], "readings": [0.0], "controllers": [0.0]}
-    engine = Engine(loaded, field, lambda team, i: _timed(factory(team, i), clocks["controllers"]))
-    _time_method(engine.world, "step", clocks["world"])
-    _time_method(engine.referee, "observe", clocks["world"])
-    read = engine.sensors.read
-
-    def timed_read():
-        start = time.perf_counter()
-        frame = read()
-        # The readings: the per-robot dictionaries, or the packed rows of the fast path.
-        _time_method(frame, "robots", clocks["readings"])
-        _time_method(frame, "packed", clocks["readings"])
-        clocks["sensors"][0] += time.perf_counter() - start
-        return frame
-
-    engine.sensors.read = timed_read
-    clocks["controllers"][0] = 0.0  # construction and the first reset are not part of a cycle
+    engine = Engine(loaded, field, factory)
     start, cpu_start = time.perf_counter(), time.process_time()
     while engine.step():
         pass
     wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
     assert engine.fault is None, f"the benchmark match faulted: {engine.fault}"
     cycles = engine.cycle
-    per = 1e6 / cycles
-    parts = {f"{name}_us": clock[0] * per for name, clock in clocks.items()}
-    parts["engine_us"] = wall * per - sum(parts.values())
+    split = _split(Engine(loaded, field, factory))
     return {
         "controller": controller,
         "robots": engine.world.n,
@@ -136,13 +53,42 @@ def measure(controller: str, seconds: float = 20.0, scenario: str = "match-4v4")
         "simulated_s": cycles * engine.dt,
         "wall_s": wall,
         "realtime_factor": cycles * engine.dt / wall,
-        "us_per_cycle": wall * per,
+        "us_per_cycle": wall * 1e6 / cycles,
         # CPU time of this process: what one core gives when the machine is shared.
         "cpu_s": cpu,
         "realtime_factor_cpu": cycles * engine.dt / cpu if cpu > 0 else None,
-        **parts,
+        "native_teams": sum(team.layouts is not None for team in engine._teams),
+        **split,
         "target_realtime_factor": TARGETS[controller],
     }
+
+
+def _split(engine: Engine) -> dict:
+    """Where a cycle's time goes: the world (physics and referee), the sensors, the readings (the
+    per-robot dictionaries, or the packed rows of the native stage), the controllers (with their
+    mates' values and their public values: for C++ teams one kernel call does both) and the rest
+    of the engine (message delivery, fault checks, trace recording)."""
+    clocks = {"world": [0.0], "sensors": [0.0], "readings": [0.0], "controllers": [0.0]}
+    _time_method(engine.world, "step", clocks["world"])
+    _time_method(engine.referee, "observe", clocks["world"])
+    _time_method(engine, "_run_team", clocks["controllers"])
+    if engine._native is not None:
+        _time_method(engine._native, "run", clocks["controllers"])
+        _time_method(engine._native, "pack", clocks["readings"])
+    _time_method(engine.sensors, "read", clocks["sensors"])
+    robots = SensorFrame.robots  # (frames are made per cycle: timed on the class, for this run)
+    _time_method(SensorFrame, "robots", clocks["readings"])
+    try:
+        start = time.perf_counter()
+        while engine.step():
+            pass
+        wall = time.perf_counter() - start
+    finally:
+        SensorFrame.robots = robots
+    per = 1e6 / engine.cycle
+    parts = {f"{name}_us": clock[0] * per for name, clock in clocks.items()}
+    parts["engine_us"] = wall * per - sum(parts.values())
+    return {**parts, "split_us_per_cycle": wall * per}
 
 
 def _time_method(obj, name: str, clock: list[float]) -> None:
@@ -210,6 +156,8 @@ def run(args) -> int:
         )
     r0 = rows[0]
     print(f"{r0['robots']} robots, laser {r0['laser_beams']} beams, 20 ms cycle; '!' marks a missed target")
+    print("the split (world .. engine) is from a second, instrumented run of", end=" ")
+    print(", ".join(f"{r['split_us_per_cycle']:.0f} us/cycle ({r['controller']})" for r in rows))
     print("targets: python >= 30 x real time, cpp >= 150 x")
     return 0
 

@@ -1,11 +1,12 @@
 """The simulator's native kernel: the per-cycle work in C++ (the `*.cpp` files here): the sensors
-(laser, infrared, vision, odometry) in one call, the world step (drive, contacts, kick, ball) in another.
+(laser, infrared, vision, odometry) in one call, the world step (drive, contacts, kick, ball) in another,
+and the team blackboard with each team's compiled controllers (board.cpp) in a third.
 
 `library()` compiles the sources on first use with g++ (-O2 -std=c++17, standard library only) in
 a temporary folder with a time limit, caches the shared library by the hash of the sources and
 flags, and loads it with ctypes. The numpy code in sim/sensors.py, sim/world.py, sim/contact.py
-and sim/geometry.py stays the reference; `DD_SIM_NATIVE=0` selects it (tests/sim/test_native.py
-compares the two).
+and sim/geometry.py and the Python blackboard (sim/blackboard.py) stay the reference;
+`DD_SIM_NATIVE=0` selects them (tests/sim/test_native.py and tests/sim/test_blackboard.py compare).
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ import tempfile
 from functools import cache
 from pathlib import Path
 
-SOURCES = ("sensors.cpp", "contact.cpp", "world.cpp")
+SOURCES = ("sensors.cpp", "contact.cpp", "world.cpp", "board.cpp")
 HEADERS = ("contact.hpp",)
 COMPILER = os.environ.get("DD_CXX", "g++")
 # No fused multiply-add and no fast-math: the kernel rounds as the numpy reference does, step by
@@ -130,6 +131,15 @@ class WorldConfig(ctypes.Structure):
     )
 
 
+class TeamMember(ctypes.Structure):
+    """Mirror of `TeamMember` in board.cpp: one robot as `dds_team_cycle` drives it."""
+
+    _fields_ = _fields(
+        (_P, "handle cycle inputs trace names mates counts actuators public_values"),
+        (_I, "n_public team_size u w kick unused"),
+    )
+
+
 @cache
 def library() -> ctypes.CDLL:
     """The loaded kernel with the argument types of its functions set."""
@@ -146,4 +156,20 @@ def library() -> ctypes.CDLL:
     lib.dds_move_ball.restype = None
     lib.dds_step.argtypes = [ctypes.POINTER(WorldConfig), _P]
     lib.dds_step.restype = None
+    for name, args, result in (
+        ("dds_board_new", [_I, _I, _D, _I], _P),
+        ("dds_board_free", [_P], None),
+        ("dds_board_names", [_P, _I], None),
+        ("dds_board_publish", [_P, _I, _I, _P, _P, _I], None),
+        ("dds_board_undrawn", [_P], ctypes.c_long),
+        ("dds_board_deliver", [_P, _I, _P], None),
+        ("dds_board_mates", [_P, _I, _I, _P, _I, _I, _P, _P], None),
+        ("dds_board_heard", [_P, _I, _I, _P, _P], _I),
+        ("dds_board_message", [_P, _I, _I, _P, _P, _I], _I),
+        ("dds_board_leave", [_P, _I], None),
+        ("dds_board_join", [_P, _I], None),
+        ("dds_team_cycle", [_P, _I, _P, _I, _P, ctypes.c_int64, _P], _I),
+    ):
+        f = getattr(lib, name)
+        f.argtypes, f.restype = args, result
     return lib
