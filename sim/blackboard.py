@@ -14,7 +14,10 @@ from collections.abc import Mapping
 import numpy as np
 
 
-class TeamBlackboard:
+class _Settings:
+    """What both blackboards are made of: the team's size, the latency in cycles, the loss
+    probability and its generator, the staleness in cycles, who is present, the names seen."""
+
     def __init__(
         self,
         members: int,
@@ -31,6 +34,13 @@ class TeamBlackboard:
         self.rng = rng if rng is not None else np.random.default_rng(0)
         self.present = [True] * members
         self.names: list[str] = []  # every public state name seen, in first-seen order
+
+
+class TeamBlackboard(_Settings):
+    """The reference blackboard, in Python (any values a controller publishes)."""
+
+    def __init__(self, *settings, **named):
+        super().__init__(*settings, **named)
         self._known: set[str] = set()
         self._others: list[list[int]] = []  # per sender, the receivers present (join/leave renew it)
         self._others_of: list[bool] = []  # the `present` the receivers were computed for
@@ -39,7 +49,7 @@ class TeamBlackboard:
         self._undrawn_count = 0  # their receivers, one draw each
         # Per receiver, per sender: (arrival cycle, values) of the latest message, or None.
         self._inbox: list[list[tuple[int, dict[str, float]] | None]] = [
-            [None] * members for _ in range(members)
+            [None] * self.members for _ in range(self.members)
         ]
 
     def declare(self, names) -> None:
@@ -137,32 +147,19 @@ class TeamBlackboard:
         self._inbox[robot] = [None] * self.members
 
 
-class NativeBlackboard:
+class NativeBlackboard(_Settings):
     """TeamBlackboard in the native kernel (sim/native/board.cpp), the same messages, losses and
     vectors; the engine drives a team of compiled controllers through it in one call per cycle
     (`dds_team_cycle`). Public values are stored as float64 (what a compiled controller reads)."""
 
-    def __init__(
-        self,
-        members: int,
-        cycle: float,
-        latency: float = 0.0,
-        loss: float = 0.0,
-        rng: np.random.Generator | None = None,
-        stale: float = 0.5,
-    ):
+    def __init__(self, *settings, **named):
         from sim import native
 
+        super().__init__(*settings, **named)
         self._lib = lib = native.library()
-        self.members = members
-        self.delay = max(1, round(latency / cycle))
-        self.loss = loss
-        self.stale_cycles = max(1, round(stale / cycle))
-        self.rng = rng if rng is not None else np.random.default_rng(0)
-        self.present = [True] * members
-        self.names: list[str] = []
+        members = self.members
         self.index: dict[str, int] = {}  # name -> its column in the messages
-        self.address = lib.dds_board_new(members, self.delay, loss, self.stale_cycles)
+        self.address = lib.dds_board_new(members, self.delay, self.loss, self.stale_cycles)
         if not self.address:
             raise MemoryError("dds_board_new failed")
         self._free = lib.dds_board_free
