@@ -18,10 +18,13 @@ from sim.trace import read_trace
 pytest.importorskip("codegen.cpp_controller")
 
 
-def _engine(tmp_path, name, seconds=3.0, native=lambda team: True, monkeypatch=None):
-    """The match with C++ controllers; `native(team index)` says which teams the kernel may run."""
+def _engine(tmp_path, name, seconds=3.0, native=lambda team: True, monkeypatch=None, changes=None):
+    """The match with C++ controllers; `native(team index)` says which teams the kernel may run;
+    `changes(scenario)` may edit the scenario first."""
     path = scenario_path("match-4v4")
     scenario, field = load_scenario(path, {"seconds": seconds})
+    if changes is not None:
+        changes(scenario)
     factory = controller_factory(scenario, path, "cpp")
     if monkeypatch is not None:
         names = {team.name: t for t, team in enumerate(scenario.teams)}
@@ -63,6 +66,21 @@ def test_native_and_generic_teams_mix_in_one_match(tmp_path, monkeypatch):
     ta, tb = read_trace(tmp_path / "reference.npz"), read_trace(tmp_path / "mixed.npz")
     for key in ("poses", "ball", "states", "active", "score"):
         assert np.array_equal(ta[key], tb[key], equal_nan=True), key
+
+
+def test_robots_joining_and_leaving_a_native_team_give_the_generic_trace(tmp_path, monkeypatch):
+    def substitutes(scenario):  # blue's robot 2 leaves at 1 s, yellow's robot 3 comes on at 0.5 s
+        blue, yellow = scenario.teams[0].robots, scenario.teams[1].robots
+        blue[2].leave, yellow[3].join = 1.0, 0.5
+
+    fast = _engine(tmp_path, "fast", changes=substitutes)
+    slow = _engine(tmp_path, "slow", native=lambda team: False, monkeypatch=monkeypatch, changes=substitutes)
+    assert fast._native is not None and slow._native is None
+    fast.run(), slow.run()
+    trace = read_trace(tmp_path / "fast.npz")
+    assert not trace["active"][:, 7][:25].any() and trace["active"][:, 7][25:].all()
+    assert trace["active"][:, 2][:50].all() and not trace["active"][:, 2][50:].any()
+    assert (tmp_path / "fast.npz").read_bytes() == (tmp_path / "slow.npz").read_bytes()
 
 
 def test_a_generic_step_after_native_cycles_keeps_the_sensors_it_is_not_given(tmp_path, monkeypatch):
