@@ -4,7 +4,10 @@ PY := $(VENV)/bin/python
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: install run test lint regen bench
+FRONTEND := frontend/dist/index.html
+CHROMIUM := /usr/bin/chromium
+
+.PHONY: install frontend browser run test lint regen bench
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || python3 -m venv $(VENV)
@@ -14,11 +17,22 @@ $(STAMP): pyproject.toml
 
 install: $(STAMP)
 
+# The browser IDE, built into frontend/dist (served at / by the service); npm ci: the lock file's versions.
+$(FRONTEND): frontend/package.json frontend/package-lock.json frontend/index.html frontend/vite.config.js $(shell find frontend/src -type f)
+	cd frontend && npm ci --no-audit --no-fund --loglevel=error && npm run build --silent
+	touch $(FRONTEND)
+
+frontend: $(FRONTEND)
+
+# The browser the browser tests drive (Debian's package; Playwright does not download one).
+browser:
+	test -x $(CHROMIUM) || (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null)
+
 # The main job: the service on the embedded SQLite default (data in ./data).
-run: install
+run: install frontend
 	$(BIN)/dd-designer serve
 
-test: install
+test: install frontend browser
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
 	$(BIN)/pytest

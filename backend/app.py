@@ -13,6 +13,7 @@ from contextlib import asynccontextmanager
 
 from fastapi import FastAPI
 from fastapi.responses import RedirectResponse
+from fastapi.staticfiles import StaticFiles
 
 from backend.api import errors
 from backend.api.body_limit import BodyLimitMiddleware
@@ -84,9 +85,14 @@ def create_app(settings: Settings | None = None, *, database: Database | None = 
         app.include_router(module.router, prefix="/api")
     app.include_router(importlib.import_module("backend.api.routes.live").router)  # websockets, under /ws
 
-    @app.get("/", include_in_schema=False)
-    def root() -> RedirectResponse:
-        # Until the browser editor is served from here.
-        return RedirectResponse("/docs")
+    if (settings.frontend_dir / "index.html").is_file():
+        # The browser IDE: its page at /, its assets below (after every API route, so none is hidden).
+        app.mount("/", StaticFiles(directory=settings.frontend_dir, html=True), name="frontend")
+    else:
+
+        @app.get("/", include_in_schema=False)
+        def root() -> RedirectResponse:
+            # Not built (`make run` builds it): the API documentation instead.
+            return RedirectResponse("/docs")
 
     return app

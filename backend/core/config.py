@@ -44,6 +44,8 @@ class Settings:
     examples_dir: Path = REPO_ROOT / "examples"
     platforms_dir: Path = REPO_ROOT / "platforms"
     migrations_dir: Path = REPO_ROOT / "migrations"
+    # The built browser IDE (`npm run build` in frontend/), served at /; DD_FRONTEND_DIR elsewhere.
+    frontend_dir: Path = REPO_ROOT / "frontend" / "dist"
     limits: Limits = field(default_factory=Limits)
 
     @classmethod
@@ -61,6 +63,8 @@ class Settings:
             cookie_secure=_env_flag("DD_COOKIE_SECURE"),
             limits=limits,
         )
+        if env.get("DD_FRONTEND_DIR"):
+            settings = replace(settings, frontend_dir=Path(env["DD_FRONTEND_DIR"]))
         return replace(settings, **overrides)
 
     @property

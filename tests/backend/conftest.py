@@ -127,6 +127,7 @@ def settings(database_url, tmp_path) -> Settings:
         database_url=database_url,
         examples_dir=examples,
         platforms_dir=REPO_ROOT / "platforms",
+        frontend_dir=tmp_path / "frontend",  # not built: tests of the API do not depend on it
     )
 
 

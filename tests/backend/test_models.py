@@ -166,9 +166,29 @@ def test_export_then_import_round_trips(admin, model):
     assert again.json()["revision"]["content_hash"] == model["revision"]["content_hash"]
 
 
-def test_root_redirects_to_docs(client):
+def test_root_redirects_to_docs_while_the_frontend_is_not_built(client):
     response = client.get("/", follow_redirects=False)
     assert response.status_code in (302, 307) and response.headers["location"] == "/docs"
+
+
+def test_a_built_frontend_is_served_at_the_root_beside_the_api(settings, db):
+    from dataclasses import replace
+
+    from fastapi.testclient import TestClient
+
+    from backend.app import create_app
+
+    built = settings.frontend_dir
+    (built / "assets").mkdir(parents=True)
+    (built / "index.html").write_text("<!doctype html><title>DD-Designer</title>")
+    (built / "assets" / "app.js").write_text("console.log(1);")
+    with TestClient(create_app(replace(settings), database=db)) as client:
+        page = client.get("/")
+        assert page.status_code == 200 and "<title>DD-Designer</title>" in page.text
+        assert client.get("/assets/app.js").text == "console.log(1);"
+        assert client.get("/api/models").status_code == 401  # the API is not hidden by the files
+        assert client.get("/openapi.json").status_code == 200
+        assert client.get("/assets/missing.js").status_code == 404
 
 
 def test_import_of_a_deeply_nested_file_is_a_4xx(admin):
