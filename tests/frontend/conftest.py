@@ -8,6 +8,7 @@ plain `pytest` without them fails here, saying which is missing.
 
 from __future__ import annotations
 
+import os
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -22,7 +23,8 @@ from backend.crud import users
 from backend.seed import seed
 from tests.backend.live_server import LiveServer
 
-FRONTEND = REPO_ROOT / "frontend" / "dist"
+# DD_TEST_FRONTEND_DIR: another build (e.g. `npx vite build --outDir /tmp/x` while frontend/dist is in use).
+FRONTEND = Path(os.environ.get("DD_TEST_FRONTEND_DIR") or REPO_ROOT / "frontend" / "dist")
 CHROMIUM = Path("/usr/bin/chromium")
 USER, PASSWORD = "ada", "correct horse battery"
 TIMEOUT_MS = 15_000  # for each wait of a test on the page (the machines are shared)
