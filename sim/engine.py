@@ -243,7 +243,7 @@ class Engine:
     def _run_team(self, team: "_Team", readings: list[dict], states: list, k: int) -> None:
         """The generic path of a team: step, public and trace of each robot through Python."""
         rows = []  # one numpy assignment for all commands: a row at a time costs more
-        active = self.world.active
+        active = self.world.active.tolist()
         for j in range(team.start, team.start + team.size):
             if not active[j]:
                 rows.append(IDLE)
