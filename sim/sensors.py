@@ -2,7 +2,7 @@
 
 All robots and all beams are computed at once (`Sensors.read` gives a `SensorFrame`, a
 structure of arrays); `SensorFrame.robot(i)` and `read_sensors` give the per-robot dictionaries
-the controllers take. Noise comes from one numpy Generator drawn in a fixed order, so a seed
+the controllers take, `SensorFrame.pack_into` the compiled controllers' flat input rows. Noise comes from one numpy Generator drawn in a fixed order, so a seed
 gives the same readings on every run; without a generator the sensors are exact.
 
 By default the ray casting, vision and odometry run in the native kernel (sim/native, one call
@@ -11,8 +11,6 @@ DD_SIM_NATIVE=0).
 """
 
 import ctypes
-from dataclasses import dataclass
-from dataclasses import field as dataclass_field
 
 import numpy as np
 
@@ -27,48 +25,84 @@ IMPLEMENTED = {
     "robot_dist", "odo_x", "odo_y", "odo_phi", "bumper", "robot_id",
 }  # fmt: skip
 VISION_TARGETS = ("ball", "goal_opp", "goal_own", "robot")
+# A native frame's float block (a pool row): the kernel's laser (n x beams), ir (n x n_ir) and
+# these scalars (rows of n); then these flags as 0/1 and the robot ids (rows of n), and a zero.
+# Its bools: the kernel's seen flags, then the bumper (rows of n).
+NATIVE_SCALARS = (
+    *(f"{t}_angle" for t in VISION_TARGETS), *(f"{t}_dist" for t in VISION_TARGETS), "odo_x", "odo_y", "odo_phi"
+)  # fmt: skip
+NATIVE_FLAGS = (*(f"{t}_seen" for t in VISION_TARGETS), "bumper")
 
 
-@dataclass
 class SensorFrame:
-    """Readings of all robots in one cycle: arrays (N, length) for vectors, (N,) for scalars."""
+    """Readings of all robots in one cycle: arrays (N, length) for vectors, (N,) for scalars.
 
-    arrays: dict[str, np.ndarray] = dataclass_field(default_factory=dict)
-    kinds: dict[str, type] = dataclass_field(default_factory=dict)
-    _packed: dict = dataclass_field(default_factory=dict, repr=False, compare=False)
+    A frame of the native kernel is row `row` of a `FramePool`, which holds all its values in one
+    float64 block: `pack_into` gathers the controllers' inputs from it in one call, and `arrays`
+    is made on first use (the engine's compiled controllers never need it).
+    """
+
+    __slots__ = ("_arrays", "_packed", "_pool", "_row", "kinds")
+
+    def __init__(
+        self,
+        arrays: dict[str, np.ndarray] | None = None,
+        kinds: dict[str, type] | None = None,
+        pool: "FramePool | None" = None,
+        row: int = 0,
+    ):
+        if arrays is None and pool is None:
+            arrays = {}
+        self._arrays = arrays  # None: made from the pool's row on first use
+        self.kinds = {} if kinds is None else kinds
+        self._pool, self._row = pool, row
+        self._packed: dict[tuple, np.ndarray] = {}
+
+    @property
+    def arrays(self) -> dict[str, np.ndarray]:
+        arrays = self._arrays
+        if arrays is None:
+            arrays = self._arrays = self._pool.arrays(self._row)
+        return arrays
 
     def packed(self, layout: tuple[tuple[str, int, int], ...], width: int) -> np.ndarray:
-        """All robots' readings as one C-contiguous float64 matrix (N, width): sensor `name` in
-        columns offset .. offset + size of each row (a vector cut or padded with zeros to size,
-        bools as 0/1), the rest zero. Built once per layout and frame (the engine's fast path:
-        each compiled controller reads its row in place)."""
-        out = self._packed.get(layout)
-        if out is not None:
-            return out
-        first = next(iter(self.arrays.values()), None)
-        n = 0 if first is None else len(first)
-        plan, covered = _pack_plan(layout)
-        out = np.empty((n, width)) if covered == width else np.zeros((n, width))
+        """`pack_into` a new (N, width) matrix, made once per layout, width and frame."""
+        key = (layout, width)
+        out = self._packed.get(key)
+        if out is None:
+            if self._pool is not None:
+                n = self._pool.places.n
+            else:
+                n = len(next(iter(self.arrays.values()), ()))
+            out = self._packed[key] = np.empty((n, width))
+            self.pack_into(layout, out)
+        return out
+
+    def pack_into(self, layout: tuple[tuple[str, int, int], ...], out: np.ndarray) -> None:
+        """Write all robots' readings into `out`, a C-contiguous float64 matrix (N, width): sensor
+        `name` in columns offset .. offset + size of each row (a vector cut or padded with zeros
+        to size, bools as 0/1), every other column zero. The engine's fast path packs into the
+        same buffer every cycle: each compiled controller reads its row in place."""
+        pool = self._pool
+        if pool is not None:
+            # mode="clip" writes straight into out ("raise" goes through a copy); the indices are
+            # in range by construction.
+            pool.blocks[self._row].take(pool.places.gather(layout, out.shape), out=out, mode="clip")
+            return
+        out.fill(0.0)
         arrays = self.arrays
-        for kind, *item in plan:
+        for kind, *item in _pack_plan(layout):
             if kind == "run":  # scalar sensors in consecutive columns: one copy for all of them
                 start, stop, names = item
                 group = [arrays[name] for name in names]
-                flat = True
-                for values in group:
-                    if values.ndim != 1:
-                        flat = False
-                        break
-                if flat:
+                if all(values.ndim == 1 for values in group):
                     out[:, start:stop].T[:] = np.array(group, dtype=np.float64)
                     continue
                 for k, name in enumerate(names):
-                    _pack_one(out, arrays[name], n, start + k, 1)
+                    _pack_one(out, arrays[name], start + k, 1)
             else:
                 name, offset, size = item
-                _pack_one(out, arrays[name], n, offset, size)
-        self._packed[layout] = out
-        return out
+                _pack_one(out, arrays[name], offset, size)
 
     def robot(self, i: int) -> dict:
         return {name: self._value(name, i) for name in self.arrays}
@@ -88,13 +122,100 @@ class SensorFrame:
         return [dict(zip(names, row, strict=True)) for row in zip(*columns.values(), strict=True)]
 
 
-_PACK_PLANS: dict[tuple, tuple[list[tuple], int]] = {}
+class BlockPlaces:
+    """Where each sensor of a native frame sits in the frame's float block, as (start, step from
+    one robot to the next, step from one element to the next, elements per robot), and the index
+    of a zero; with the gather index of each input layout packed so far."""
+
+    def __init__(self, n: int, places: dict[str, tuple[int, int, int, int]], zero: int):
+        self.n, self.places, self.zero = n, places, zero
+        self._gathers: dict[tuple, np.ndarray] = {}
+
+    def gather(self, layout: tuple[tuple[str, int, int], ...], shape: tuple[int, ...]) -> np.ndarray:
+        """Indices into the block shaped as the packed matrix: `block.take(index)` packs a frame."""
+        key = (layout, shape)
+        index = self._gathers.get(key)
+        if index is None:
+            index = self._gathers[key] = self._index(layout, shape)
+        return index
+
+    def _index(self, layout: tuple[tuple[str, int, int], ...], shape: tuple[int, ...]) -> np.ndarray:
+        if len(shape) != 2 or shape[0] != self.n:
+            raise ValueError(
+                f"the readings of {self.n} robots are packed into a matrix ({self.n}, width), not {shape}"
+            )
+        index = np.full(shape, self.zero, dtype=np.intp)
+        robots = np.arange(self.n)[:, None]
+        for name, offset, size in layout:
+            if offset + size > shape[1]:
+                raise ValueError(
+                    f"sensor {name} in columns {offset}..{offset + size} of a {shape[1]}-column row"
+                )
+            start, robot_step, element_step, length = self.places[name]
+            m = min(size, length)
+            index[:, offset : offset + m] = start + robot_step * robots + element_step * np.arange(m)
+            index[:, offset + m : offset + size] = self.zero  # (also over an earlier, overlapping entry)
+        return index
 
 
-def _pack_plan(layout: tuple[tuple[str, int, int], ...]) -> tuple[list[tuple], int]:
+class FramePool:
+    """The native kernel's output buffers for `rows` cycles, one allocation, never reused (a frame
+    kept by a caller stays as it was). Row r is one frame: a float block laid out as `places` says
+    (see NATIVE_SCALARS) and its bools, the kernel's seen flags and the bumper."""
+
+    def __init__(
+        self,
+        places: BlockPlaces,
+        names: list[str],
+        robot_id: np.ndarray,
+        beams: int,
+        n_ir: int,
+        rows: int = 64,
+    ):
+        n = places.n
+        floats = n * (beams + n_ir)  # the laser and ir ranges come first
+        scalars, flags = len(NATIVE_SCALARS), len(NATIVE_FLAGS)
+        self.places = places
+        block = np.empty((rows, places.zero + 1))
+        block[:, floats + (scalars + flags) * n : -1] = robot_id  # fixed for the Sensors' life
+        block[:, -1] = 0.0
+        bits = np.empty((rows, flags, n), dtype=bool)
+        values = block[:, floats : floats + scalars * n].reshape(rows, scalars, n)
+        columns = {
+            "laser": block[:, : n * beams].reshape(rows, n, beams),
+            "ir": block[:, n * beams : floats].reshape(rows, n, n_ir),
+            **{name: values[:, k] for k, name in enumerate(NATIVE_SCALARS)},
+            **{name: bits[:, k] for k, name in enumerate(NATIVE_FLAGS)},
+            "robot_id": [robot_id] * rows,  # the Sensors' own array, as the numpy path gives it
+        }
+        self._columns = {name: columns[name] for name in names}
+        self.blocks = list(block)
+        bits_as_floats = block[:, floats + scalars * n : floats + (scalars + flags) * n].reshape(
+            rows, flags, n
+        )
+        # Per row: the kernel's two output addresses, then what read() copies after the call.
+        self.slots = list(
+            zip(
+                (block.ctypes.data + block.strides[0] * np.arange(rows)).tolist(),
+                (bits.ctypes.data + bits.strides[0] * np.arange(rows)).tolist(),
+                list(bits[:, -1]),
+                list(bits),
+                list(bits_as_floats),
+                strict=True,
+            )
+        )
+
+    def arrays(self, row: int) -> dict[str, np.ndarray]:
+        """The `SensorFrame.arrays` of row `row`."""
+        return {name: column[row] for name, column in self._columns.items()}
+
+
+_PACK_PLANS: dict[tuple, list[tuple]] = {}
+
+
+def _pack_plan(layout: tuple[tuple[str, int, int], ...]) -> list[tuple]:
     """The layout as ("run", start, stop, names) for each run of two or more size-1 entries in
-    consecutive columns, and ("one", name, offset, size) for the other entries; and the number
-    of columns it fills."""
+    consecutive columns, and ("one", name, offset, size) for the other entries."""
     plan = _PACK_PLANS.get(layout)
     if plan is None:
         runs: list[list] = []
@@ -106,7 +227,7 @@ def _pack_plan(layout: tuple[tuple[str, int, int], ...]) -> tuple[list[tuple], i
                 runs.append(["run", offset, offset + 1, [name]])
             else:
                 runs.append(["one", name, offset, size])
-        plan = [
+        plan = _PACK_PLANS[layout] = [
             ("one", r[3][0], r[1], 1)
             if r[0] == "run" and len(r[3]) == 1
             else (*r[:3], tuple(r[3]))
@@ -114,11 +235,10 @@ def _pack_plan(layout: tuple[tuple[str, int, int], ...]) -> tuple[list[tuple], i
             else tuple(r)
             for r in runs
         ]
-        plan = _PACK_PLANS[layout] = (plan, sum(size for _, _, size in layout))
     return plan
 
 
-def _pack_one(out: np.ndarray, values: np.ndarray, n: int, offset: int, size: int) -> None:
+def _pack_one(out: np.ndarray, values: np.ndarray, offset: int, size: int) -> None:
     shape = values.shape
     if len(shape) == 2 and shape[1] == size:
         out[:, offset : offset + size] = values
@@ -129,7 +249,7 @@ def _pack_one(out: np.ndarray, values: np.ndarray, n: int, offset: int, size: in
             return
         values = values[:, None]
     elif values.ndim > 2:
-        values = values.reshape(n, -1)
+        values = values.reshape(len(values), -1)
     m = min(size, values.shape[1])
     out[:, offset : offset + m] = values[:, :m]
     if m < size:
@@ -194,11 +314,10 @@ class Sensors:
             if rng is not None:
                 _check_buffer("noise table", self.gauss.table)
                 self._table_address = self.gauss.table.ctypes.data
-            # The kernel's output rows: 4 vision angles, 4 distances, odometry x, y, phi; seen flags.
-            angles, dists = ([f"{t}_{what}" for t in VISION_TARGETS] for what in ("angle", "dist"))
-            self._scalar_names = [*angles, *dists, "odo_x", "odo_y", "odo_phi"]
-            self._seen_names = [f"{t}_seen" for t in VISION_TARGETS]
-            self._new_pool()
+                self._noise_starts = len(self.gauss.table) - self._noise_size
+            self._read_kernel = self._kernel.dds_read
+            self._places = self._block_places()
+            self._pool, self._pool_row = self._new_pool(), 0
 
     def reset_odometry(self, indices=None) -> None:
         """Odometry starts again at the robots' present poses (after a restart or when joining)."""
@@ -279,39 +398,34 @@ class Sensors:
             # The same draws in the same order as the numpy path: the noise window, then dropouts.
             # The window is GaussianTable.normal(1.0, ...) without its copy: a view of the table
             # (scale 1 changes nothing); test_native checks that both paths read the same noise.
-            table, size = self.gauss.table, self._noise_size
-            noise = self._table_address + 8 * int(self.gauss.rng.integers(0, len(table) - size))
+            noise = self._table_address + 8 * int(self.gauss.rng.integers(0, self._noise_starts))
             self.rng.random(out=self._uniform)
             uniform = self._uniform_address
-        row = self._pool_row
-        if row == len(self._pool_laser):
-            self._new_pool()
+        pool, row = self._pool, self._pool_row
+        if row == len(pool.slots):
+            pool = self._pool = self._new_pool()
             row = 0
         self._pool_row = row + 1
-        floats, seen = self._pool_addresses
-        self._kernel.dds_read(
-            self._config_ref, noise, uniform, floats + row * self._pool_float_bytes, seen + row * 4 * w.n
-        )
-        out = dict(zip(self._scalar_names, self._pool_scalars[row], strict=True))
-        out.update(zip(self._seen_names, self._pool_seen[row], strict=True))
-        out["laser"], out["ir"] = self._pool_laser[row], self._pool_ir[row]
-        out["bumper"] = w.bumper.copy()
-        out["robot_id"] = self.robot_id
-        return SensorFrame({name: out[name] for name in self.names}, self.kinds)
+        floats_at, bits_at, bumper, bits, bits_as_floats = pool.slots[row]
+        self._read_kernel(self._config_ref, noise, uniform, floats_at, bits_at)
+        np.copyto(bumper, w.bumper)
+        np.copyto(bits_as_floats, bits)  # the seen flags and the bumper as 0/1, for pack_into
+        return SensorFrame(None, self.kinds, pool, row)
 
-    def _new_pool(self, rows: int = 64) -> None:
-        """Output buffers for the next `rows` cycles, one allocation; never reused, so a frame
-        (or a reading's array) kept by a caller stays as it was."""
+    def _block_places(self) -> BlockPlaces:
+        """Where each sensor sits in a native frame's float block (see NATIVE_SCALARS)."""
         p, n = self.world.platform, self.world.n
         beams, n_ir = p.laser_beams, len(p.ir_mounts)
-        block = np.empty((rows, n * (beams + n_ir + 11)))
-        self._pool_laser = block[:, : n * beams].reshape(rows, n, beams)
-        self._pool_ir = block[:, n * beams : n * (beams + n_ir)].reshape(rows, n, n_ir)
-        self._pool_scalars = block[:, n * (beams + n_ir) :].reshape(rows, 11, n)
-        self._pool_seen = np.empty((rows, 4, n), dtype=bool)
-        self._pool_float_bytes = block.strides[0]
-        self._pool_addresses = block.ctypes.data, self._pool_seen.ctypes.data
-        self._pool_row = 0
+        places = {"laser": (0, beams, 1, beams), "ir": (n * beams, n_ir, 1, n_ir)}
+        floats = n * (beams + n_ir)
+        rows = (*NATIVE_SCALARS, *NATIVE_FLAGS, "robot_id")
+        for k, name in enumerate(rows):
+            places[name] = (floats + k * n, 1, 0, 1)
+        return BlockPlaces(n, {name: places[name] for name in self.names}, zero=floats + len(rows) * n)
+
+    def _new_pool(self) -> FramePool:
+        p = self.world.platform
+        return FramePool(self._places, self.names, self.robot_id, p.laser_beams, len(p.ir_mounts))
 
     def _bind(self) -> None:
         """Point the kernel at the world's present arrays (done again if the world replaces one)."""

@@ -8,7 +8,7 @@ import pytest
 from sim import native
 from sim.field import load_field
 from sim.noise import VisionModel, generators
-from sim.sensors import Sensors
+from sim.sensors import SensorFrame, Sensors
 from sim.world import World
 
 # Both implementations do the same IEEE operations in nearly the same order; what differs is
@@ -49,6 +49,16 @@ def assert_frames_close(reference, fast):
             np.testing.assert_allclose(got, expected, rtol=0, atol=TOLERANCE, err_msg=name)
 
 
+def full_layout(frame):
+    """Every sensor of `frame` in one packed row, in the frame's order."""
+    layout, offset = [], 0
+    for name, values in frame.arrays.items():
+        size = values[0].size
+        layout.append((name, offset, size))
+        offset += size
+    return tuple(layout), offset
+
+
 @pytest.mark.parametrize("field_name", ["msl-2000", "msl-2020"])
 @pytest.mark.parametrize("seed", range(12))
 @pytest.mark.parametrize("noisy", [False, True])
@@ -63,9 +73,36 @@ def test_sensors_match_the_numpy_reference_on_random_worlds(platform, field_name
     for _ in range(5):
         reference, fast = sensors[0].read(), sensors[1].read()
         assert_frames_close(reference, fast)
+        layout, width = full_layout(reference)
+        np.testing.assert_allclose(
+            fast.packed(layout, width), reference.packed(layout, width), rtol=0, atol=TOLERANCE
+        )
         for w in worlds:  # the robots move: odometry drifts, the scene changes
             w.pose[:, :2] += 0.05
             w.pose[:, 2] += 0.1
+
+
+def test_native_frames_kept_past_the_end_of_a_pool_stay_as_they_were(field, platform):
+    # The kernel writes each cycle into a fresh row of a pool of output buffers (64 rows a pool);
+    # a frame's arrays are made on first use, from its own row.
+    world = random_world(field, platform, np.random.default_rng(2), True)
+    sensors = Sensors(world, generators(2)["sensors"], native=True)
+    kept, seen, packed = [], [], []
+    for k in range(150):
+        frame = sensors.read()
+        if k % 7 == 0:  # arrays made at once
+            seen.append((frame, {name: a.copy() for name, a in frame.arrays.items()}))
+        elif k % 7 == 3:  # arrays made at the end; the packed row now, without them
+            packed.append((frame, frame.packed(*full_layout(seen[0][0])).copy()))
+        kept.append(frame)
+        world.step(np.tile([1.0, 0.5, 0.3], (world.n, 1)))
+    assert not np.array_equal(kept[0].arrays["laser"], kept[-1].arrays["laser"])
+    for frame, arrays in seen:
+        assert all(np.array_equal(frame.arrays[name], a) for name, a in arrays.items())
+    for frame, rows in packed:
+        general = SensorFrame(dict(frame.arrays), frame.kinds)  # packed from the arrays, not the block
+        assert np.array_equal(general.packed(*full_layout(frame)), rows)
+    assert kept[0].arrays["robot_id"] is sensors.robot_id and kept[1].arrays["bumper"].dtype == bool
 
 
 def test_the_random_worlds_give_echoes(platform):
