@@ -425,7 +425,7 @@ class _NativeStage:
 
     def pack(self, frame) -> None:
         for (layout, _), buffer in self.buffers.items():
-            buffer[...] = frame.packed(layout, buffer.shape[1])
+            frame.pack_into(layout, buffer)
 
     def run(self, team: _Team, k: int) -> None:
         engine = self.engine
