@@ -1,9 +1,10 @@
 """Simulated sensors of the platform file: laser, infrared, vision, odometry, bumper, robot id.
 
 All robots and all beams are computed at once (`Sensors.read` gives a `SensorFrame`, a
-structure of arrays); `SensorFrame.robot(i)` and `read_sensors` give the per-robot dictionaries
-the controllers take, `SensorFrame.pack_into` the compiled controllers' flat input rows. Noise comes from one numpy Generator drawn in a fixed order, so a seed
-gives the same readings on every run; without a generator the sensors are exact.
+structure of arrays, sim/frame.py); `SensorFrame.robot(i)` and `read_sensors` give the per-robot
+dictionaries the controllers take, `SensorFrame.pack_into` the compiled controllers' flat input
+rows. Noise comes from one numpy Generator drawn in a fixed order, so a seed gives the same
+readings on every run; without a generator the sensors are exact.
 
 By default the ray casting, vision and odometry run in the native kernel (sim/native, one call
 per cycle); the numpy code here is the reference it is tested against (`native=False`, or
@@ -15,6 +16,7 @@ import ctypes
 import numpy as np
 
 from sim import native as native_kernel
+from sim.frame import NATIVE_FLAGS, NATIVE_SCALARS, VISION_TARGETS, BlockPlaces, FramePool, SensorFrame
 from sim.geometry import cast, cast_fans
 from sim.noise import GaussianTable, OdometryModel, VisionModel
 from sim.world import World, wrap
@@ -24,236 +26,6 @@ IMPLEMENTED = {
     "goal_opp_dist", "goal_own_seen", "goal_own_angle", "goal_own_dist", "robot_seen", "robot_angle",
     "robot_dist", "odo_x", "odo_y", "odo_phi", "bumper", "robot_id",
 }  # fmt: skip
-VISION_TARGETS = ("ball", "goal_opp", "goal_own", "robot")
-# A native frame's float block (a pool row): the kernel's laser (n x beams), ir (n x n_ir) and
-# these scalars (rows of n); then these flags as 0/1 and the robot ids (rows of n), and a zero.
-# Its bools: the kernel's seen flags, then the bumper (rows of n).
-NATIVE_SCALARS = (
-    *(f"{t}_angle" for t in VISION_TARGETS), *(f"{t}_dist" for t in VISION_TARGETS), "odo_x", "odo_y", "odo_phi"
-)  # fmt: skip
-NATIVE_FLAGS = (*(f"{t}_seen" for t in VISION_TARGETS), "bumper")
-
-
-class SensorFrame:
-    """Readings of all robots in one cycle: arrays (N, length) for vectors, (N,) for scalars.
-
-    A frame of the native kernel is row `row` of a `FramePool`, which holds all its values in one
-    float64 block: `pack_into` gathers the controllers' inputs from it in one call, and `arrays`
-    is made on first use (the engine's compiled controllers never need it).
-    """
-
-    __slots__ = ("_arrays", "_packed", "_pool", "_row", "kinds")
-
-    def __init__(
-        self,
-        arrays: dict[str, np.ndarray] | None = None,
-        kinds: dict[str, type] | None = None,
-        pool: "FramePool | None" = None,
-        row: int = 0,
-    ):
-        if arrays is None and pool is None:
-            arrays = {}
-        self._arrays = arrays  # None: made from the pool's row on first use
-        self.kinds = {} if kinds is None else kinds
-        self._pool, self._row = pool, row
-        self._packed: dict[tuple, np.ndarray] = {}
-
-    @property
-    def arrays(self) -> dict[str, np.ndarray]:
-        arrays = self._arrays
-        if arrays is None:
-            arrays = self._arrays = self._pool.arrays(self._row)
-        return arrays
-
-    def packed(self, layout: tuple[tuple[str, int, int], ...], width: int) -> np.ndarray:
-        """`pack_into` a new (N, width) matrix, made once per layout, width and frame."""
-        key = (layout, width)
-        out = self._packed.get(key)
-        if out is None:
-            if self._pool is not None:
-                n = self._pool.places.n
-            else:
-                n = len(next(iter(self.arrays.values()), ()))
-            out = self._packed[key] = np.empty((n, width))
-            self.pack_into(layout, out)
-        return out
-
-    def pack_into(self, layout: tuple[tuple[str, int, int], ...], out: np.ndarray) -> None:
-        """Write all robots' readings into `out`, a C-contiguous float64 matrix (N, width): sensor
-        `name` in columns offset .. offset + size of each row (a vector cut or padded with zeros
-        to size, bools as 0/1), every other column zero. The engine's fast path packs into the
-        same buffer every cycle: each compiled controller reads its row in place."""
-        pool = self._pool
-        if pool is not None:
-            # mode="clip" writes straight into out ("raise" goes through a copy); the indices are
-            # in range by construction.
-            pool.blocks[self._row].take(pool.places.gather(layout, out.shape), out=out, mode="clip")
-            return
-        out.fill(0.0)
-        arrays = self.arrays
-        for kind, *item in _pack_plan(layout):
-            if kind == "run":  # scalar sensors in consecutive columns: one copy for all of them
-                start, stop, names = item
-                group = [arrays[name] for name in names]
-                if all(values.ndim == 1 for values in group):
-                    out[:, start:stop].T[:] = np.array(group, dtype=np.float64)
-                    continue
-                for k, name in enumerate(names):
-                    _pack_one(out, arrays[name], start + k, 1)
-            else:
-                name, offset, size = item
-                _pack_one(out, arrays[name], offset, size)
-
-    def robot(self, i: int) -> dict:
-        return {name: self._value(name, i) for name in self.arrays}
-
-    def _value(self, name: str, i: int):
-        value = self.arrays[name][i]
-        return value if self.kinds[name] is np.ndarray else self.kinds[name](value)
-
-    def robots(self, lists: bool = False) -> list[dict]:
-        """One dictionary per robot: float64 arrays (lists of floats with `lists`), Python bools,
-        ints and floats. The engine takes lists: the controllers convert them element by element,
-        and a Python float converts several times faster than a numpy scalar."""
-        columns = {}
-        for name, values in self.arrays.items():
-            columns[name] = list(values) if self.kinds[name] is np.ndarray and not lists else values.tolist()
-        names = list(columns)
-        return [dict(zip(names, row, strict=True)) for row in zip(*columns.values(), strict=True)]
-
-
-class BlockPlaces:
-    """Where each sensor of a native frame sits in the frame's float block, as (start, step from
-    one robot to the next, step from one element to the next, elements per robot), and the index
-    of a zero; with the gather index of each input layout packed so far."""
-
-    def __init__(self, n: int, places: dict[str, tuple[int, int, int, int]], zero: int):
-        self.n, self.places, self.zero = n, places, zero
-        self._gathers: dict[tuple, np.ndarray] = {}
-
-    def gather(self, layout: tuple[tuple[str, int, int], ...], shape: tuple[int, ...]) -> np.ndarray:
-        """Indices into the block shaped as the packed matrix: `block.take(index)` packs a frame."""
-        key = (layout, shape)
-        index = self._gathers.get(key)
-        if index is None:
-            index = self._gathers[key] = self._index(layout, shape)
-        return index
-
-    def _index(self, layout: tuple[tuple[str, int, int], ...], shape: tuple[int, ...]) -> np.ndarray:
-        if len(shape) != 2 or shape[0] != self.n:
-            raise ValueError(
-                f"the readings of {self.n} robots are packed into a matrix ({self.n}, width), not {shape}"
-            )
-        index = np.full(shape, self.zero, dtype=np.intp)
-        robots = np.arange(self.n)[:, None]
-        for name, offset, size in layout:
-            if offset + size > shape[1]:
-                raise ValueError(
-                    f"sensor {name} in columns {offset}..{offset + size} of a {shape[1]}-column row"
-                )
-            start, robot_step, element_step, length = self.places[name]
-            m = min(size, length)
-            index[:, offset : offset + m] = start + robot_step * robots + element_step * np.arange(m)
-            index[:, offset + m : offset + size] = self.zero  # (also over an earlier, overlapping entry)
-        return index
-
-
-class FramePool:
-    """The native kernel's output buffers for `rows` cycles, one allocation, never reused (a frame
-    kept by a caller stays as it was). Row r is one frame: a float block laid out as `places` says
-    (see NATIVE_SCALARS) and its bools, the kernel's seen flags and the bumper."""
-
-    def __init__(
-        self,
-        places: BlockPlaces,
-        names: list[str],
-        robot_id: np.ndarray,
-        beams: int,
-        n_ir: int,
-        rows: int = 64,
-    ):
-        n = places.n
-        floats = n * (beams + n_ir)  # the laser and ir ranges come first
-        scalars, flags = len(NATIVE_SCALARS), len(NATIVE_FLAGS)
-        self.places = places
-        block = np.empty((rows, places.zero + 1))
-        block[:, floats + (scalars + flags) * n : -1] = robot_id  # fixed for the Sensors' life
-        block[:, -1] = 0.0
-        bits = np.empty((rows, flags, n), dtype=bool)
-        values = block[:, floats : floats + scalars * n].reshape(rows, scalars, n)
-        columns = {
-            "laser": block[:, : n * beams].reshape(rows, n, beams),
-            "ir": block[:, n * beams : floats].reshape(rows, n, n_ir),
-            **{name: values[:, k] for k, name in enumerate(NATIVE_SCALARS)},
-            **{name: bits[:, k] for k, name in enumerate(NATIVE_FLAGS)},
-            "robot_id": [robot_id] * rows,  # the Sensors' own array, as the numpy path gives it
-        }
-        self._columns = {name: columns[name] for name in names}
-        self.blocks = list(block)
-        bits_as_floats = block[:, floats + scalars * n : floats + (scalars + flags) * n].reshape(
-            rows, flags, n
-        )
-        # Per row: the kernel's two output addresses, then what read() copies after the call.
-        self.slots = list(
-            zip(
-                (block.ctypes.data + block.strides[0] * np.arange(rows)).tolist(),
-                (bits.ctypes.data + bits.strides[0] * np.arange(rows)).tolist(),
-                list(bits[:, -1]),
-                list(bits),
-                list(bits_as_floats),
-                strict=True,
-            )
-        )
-
-    def arrays(self, row: int) -> dict[str, np.ndarray]:
-        """The `SensorFrame.arrays` of row `row`."""
-        return {name: column[row] for name, column in self._columns.items()}
-
-
-_PACK_PLANS: dict[tuple, list[tuple]] = {}
-
-
-def _pack_plan(layout: tuple[tuple[str, int, int], ...]) -> list[tuple]:
-    """The layout as ("run", start, stop, names) for each run of two or more size-1 entries in
-    consecutive columns, and ("one", name, offset, size) for the other entries."""
-    plan = _PACK_PLANS.get(layout)
-    if plan is None:
-        runs: list[list] = []
-        for name, offset, size in layout:
-            if size == 1 and runs and runs[-1][0] == "run" and runs[-1][2] == offset:
-                runs[-1][2] = offset + 1
-                runs[-1][3].append(name)
-            elif size == 1:
-                runs.append(["run", offset, offset + 1, [name]])
-            else:
-                runs.append(["one", name, offset, size])
-        plan = _PACK_PLANS[layout] = [
-            ("one", r[3][0], r[1], 1)
-            if r[0] == "run" and len(r[3]) == 1
-            else (*r[:3], tuple(r[3]))
-            if r[0] == "run"
-            else tuple(r)
-            for r in runs
-        ]
-    return plan
-
-
-def _pack_one(out: np.ndarray, values: np.ndarray, offset: int, size: int) -> None:
-    shape = values.shape
-    if len(shape) == 2 and shape[1] == size:
-        out[:, offset : offset + size] = values
-        return
-    if values.ndim == 1:
-        if size == 1:
-            out[:, offset] = values
-            return
-        values = values[:, None]
-    elif values.ndim > 2:
-        values = values.reshape(len(values), -1)
-    m = min(size, values.shape[1])
-    out[:, offset : offset + m] = values[:, :m]
-    if m < size:
-        out[:, offset + m : offset + size] = 0.0
 
 
 class Sensors:

@@ -24,8 +24,8 @@ from sim.benchmark import System, compare
 from sim.controllers import controller_factory
 from sim.document import ScenarioError
 from sim.engine import Engine
+from sim.frame import SensorFrame
 from sim.scenario import load_scenario, scenario_path
-from sim.sensors import SensorFrame
 
 TARGETS = {"python": 30.0, "cpp": 150.0}
 

@@ -7,8 +7,9 @@ import pytest
 
 from sim import native
 from sim.field import load_field
+from sim.frame import SensorFrame
 from sim.noise import VisionModel, generators
-from sim.sensors import SensorFrame, Sensors
+from sim.sensors import Sensors
 from sim.world import World
 
 # Both implementations do the same IEEE operations in nearly the same order; what differs is

@@ -4,9 +4,10 @@ import numpy as np
 import pytest
 
 from sim.field import load_field
+from sim.frame import SensorFrame
 from sim.noise import generators
 from sim.scenario import load_scenario, scenario_path
-from sim.sensors import SensorFrame, Sensors
+from sim.sensors import Sensors
 from tests.sim.test_native import random_world
 
 
