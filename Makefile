@@ -19,6 +19,7 @@ install: $(STAMP)
 
 # The browser IDE, built into frontend/dist (served at / by the service); npm ci: the lock file's versions.
 $(FRONTEND): frontend/package.json frontend/package-lock.json frontend/index.html frontend/vite.config.js $(shell find frontend/src -type f)
+	@command -v npm >/dev/null || { echo "make: the browser IDE needs Node.js 20.19+ and npm (https://nodejs.org)"; exit 1; }
 	cd frontend && npm ci --no-audit --no-fund --loglevel=error && npm run build --silent
 	touch $(FRONTEND)
 

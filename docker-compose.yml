@@ -15,6 +15,13 @@ services:
       interval: 5s
       retries: 10
 
+  frontend:  # builds the browser IDE into frontend/dist once, then exits
+    image: node:20-slim
+    working_dir: /app/frontend
+    volumes:
+      - .:/app
+    command: sh -c "npm ci --no-audit --no-fund && npm run build"
+
   service:
     image: python:3.11-slim
     working_dir: /app
@@ -33,6 +40,8 @@ services:
     depends_on:
       db:
         condition: service_healthy
+      frontend:
+        condition: service_completed_successfully
 
 volumes:
   db-data:
