@@ -1,0 +1,107 @@
+// #/monitor/NAME: one live run, beTee style (paper section 5): per robot the activations as bars
+// and a time plot of the states picked; the frame counter, simulated time, frames dropped, the end.
+import { useEffect } from "react";
+import { href } from "../router.js";
+import { FINISHED, jobOfRun, useJob } from "./job.js";
+import JobStatus from "./JobStatus.jsx";
+import RobotPanel from "./RobotPanel.jsx";
+import { useRunStream } from "./stream.js";
+import "./dashboard.css";
+
+const RETRY_MS = 1000;
+
+const STATUS = {
+  connecting: "connecting",
+  waiting: "waiting for the run to start",
+  live: "live",
+  ended: "ended",
+  closed: "closed",
+};
+
+export default function RunView({ name }) {
+  const [stream, reconnect] = useRunStream(name);
+  const jobId = jobOfRun(name);
+  const job = useJob(jobId);
+  // A job's run that is not there (yet, or any more while the job is still queued or running):
+  // try again, since the job opens it (backend/api/routes/jobs.py) and may be slow to stream.
+  const jobGoesOn = jobId !== null && (job === null || (!job.failure && !FINISHED.has(job.state)));
+  const notThere = stream?.status === "closed" && stream.closed?.code === 4404;
+  const retrying = notThere && jobGoesOn;
+  useEffect(() => {
+    if (!retrying) return undefined;
+    const timer = setTimeout(reconnect, RETRY_MS);
+    return () => clearTimeout(timer);
+  }, [retrying, reconnect, stream]);
+
+  if (!stream) return null;
+  const status = retrying ? "waiting" : stream.status;
+  const endedEarly = stream.status === "ended" && !stream.robots;
+
+  return (
+    <div className="page dd-run">
+      <p>
+        <a href={href("monitor")}>← all runs</a>
+      </p>
+      <h2>Run {name}</h2>
+      <dl className="dd-stats">
+        <div>
+          <dt>status</dt>
+          <dd data-testid="run-status" data-status={status}>
+            {STATUS[status]}
+          </dd>
+        </div>
+        <div>
+          <dt>frames</dt>
+          <dd data-testid="run-frames">{stream.frames}</dd>
+        </div>
+        <div>
+          <dt>simulated time</dt>
+          <dd data-testid="run-time">{stream.time === null ? "–" : `${stream.time.toFixed(2)} s`}</dd>
+        </div>
+        <div>
+          <dt>dropped</dt>
+          <dd data-testid="run-dropped" title="frames the service dropped because this page read too slowly">
+            {stream.droppedTotal}
+          </dd>
+        </div>
+        {stream.latency !== null && (
+          <div>
+            <dt>latency</dt>
+            <dd>{Math.round(stream.latency * 1000)} ms</dd>
+          </div>
+        )}
+      </dl>
+      {jobId !== null && <JobStatus id={jobId} job={job} />}
+      {stream.status === "closed" && !retrying && (
+        <div className="dd-closed">
+          <p className="error" role="alert" data-testid="run-error">
+            {stream.closed.text}
+          </p>
+          <button type="button" onClick={reconnect}>
+            Reconnect
+          </button>
+        </div>
+      )}
+      {stream.status === "ended" && (
+        <p data-testid="run-end">
+          {endedEarly
+            ? `The run ${name} ended before it started.`
+            : `The run ${name} has ended after ${stream.frames} frames.`}
+        </p>
+      )}
+      {stream.robots && (
+        <div className="dd-robots">
+          {stream.robots.map((robot, i) => (
+            <RobotPanel
+              key={`${i}:${robot.name}`}
+              robot={robot}
+              index={i}
+              history={stream.history}
+              version={stream.version}
+            />
+          ))}
+        </div>
+      )}
+    </div>
+  );
+}
