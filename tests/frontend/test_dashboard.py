@@ -71,10 +71,14 @@ def test_a_simulation_started_from_the_form_streams_its_run_to_the_end(signed_in
 
 def test_a_pushed_run_shows_the_values_it_was_sent(signed_in, service):
     page = signed_in
+    page.goto("/#/monitor")
+    expect(page.get_by_text("No live runs.")).to_be_visible()
     source = pushed_run(service, "pushed")
     try:
-        page.goto("/#/monitor")
-        page.get_by_test_id("runs").get_by_role("link", name="pushed").click()
+        # the list is read again every few seconds
+        link = page.get_by_test_id("runs").get_by_role("link", name="pushed")
+        expect(link).to_be_visible(timeout=TIMEOUT_MS)
+        link.click()
         expect(page).to_have_url(re.compile(r"#/monitor/pushed$"))
         keeper = page.get_by_test_id("robot-keeper")
         expect(page.get_by_test_id("robot-striker")).to_contain_text("no activations")

@@ -35,7 +35,7 @@ function StatePicker({ robot, states, picked, onChange }) {
           <fieldset key={g.cls ?? "other"}>
             <legend>{g.cls ?? "other"}</legend>
             {g.states.map((s) => (
-              <label key={s.name}>
+              <label key={s.name} title={s.range ? `range ${s.range[0]} .. ${s.range[1]}` : undefined}>
                 <input type="checkbox" checked={picked.includes(s.name)} onChange={() => toggle(s.name)} />
                 {s.name}
               </label>

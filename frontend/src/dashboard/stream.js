@@ -85,6 +85,8 @@ export class RunStream {
   take(batch) {
     if (!this.history) return;
     for (const frame of batch.frames || []) {
+      // frames the service dropped for this page leave a gap in the plots, not a straight line
+      if (this.received && frame.seq > this.frames) this.history.push((this.time + frame.time) / 2, null);
       this.history.push(frame.time, frame.states);
       this.frames = frame.seq + 1;
       this.time = frame.time;
