@@ -1,4 +1,313 @@
-// Placeholder until the node editor lands (see frontend/README.md).
+// The node editor of a stored model: the hypergraph of the draft, the selected processor's code,
+// live validation of every change, and saving as a new revision. The draft lives here and only
+// here changes; nothing but "Load head" (after asking) ever replaces it.
+import { useCallback, useEffect, useMemo, useRef, useState } from "react";
+import { api } from "../api.js";
+import { DiagnosticList, ScheduleList, StatusLine } from "./CheckPanel.jsx";
+import * as edits from "./edits.js";
+import GraphView from "./GraphView.jsx";
+import { getModelJson } from "./json.js";
+import { LiveCheck } from "./live.js";
+import ProcessorPanel from "./ProcessorPanel.jsx";
+import SavePanel from "./SavePanel.jsx";
+import StatePanel from "./StatePanel.jsx";
+import StructurePanel from "./StructurePanel.jsx";
+import "./editor.css";
+
+/** The platform a document names (the service's copy), or the inline one it carries. */
+async function platformOf(document) {
+  if (document.platform && typeof document.platform === "object") return document.platform;
+  if (typeof document.platform !== "string") return null;
+  return (await getModelJson(`/platforms/${encodeURIComponent(document.platform)}`)).document;
+}
+
+function stateInfo(draft, platform, name) {
+  const declared = (Array.isArray(draft.states) ? draft.states : []).find((s) => s?.name === name);
+  if (declared) return { cls: declared.class, actuator: declared.actuator };
+  if ((platform?.sensors || []).some((s) => s.name === name)) return { cls: "sensor" };
+  if ((platform?.actuators || []).some((a) => a.name === name)) return { cls: "actuator" };
+  return { cls: "unknown" };
+}
+
+/** Leaving with unsaved changes asks first: closing or reloading the page, or a link of the app. */
+function useLeaveWarning(dirty) {
+  useEffect(() => {
+    if (!dirty) return undefined;
+    const unload = (event) => {
+      event.preventDefault();
+      event.returnValue = "";
+    };
+    const click = (event) => {
+      const link = event.target.closest?.("a[href]");
+      if (!link || link.target === "_blank") return;
+      if (!window.confirm("Leave the editor? Your unsaved changes are lost.")) event.preventDefault();
+    };
+    window.addEventListener("beforeunload", unload);
+    document.addEventListener("click", click, true);
+    return () => {
+      window.removeEventListener("beforeunload", unload);
+      document.removeEventListener("click", click, true);
+    };
+  }, [dirty]);
+}
+
 export default function Editor({ modelId }) {
-  return <div className="page muted">The editor of model {modelId} is not built yet.</div>;
+  const [model, setModel] = useState(null);
+  const [platform, setPlatform] = useState(null);
+  const [loadError, setLoadError] = useState(null);
+  const [draft, setDraft] = useState(null);
+  const draftRef = useRef(null);
+  const [savedText, setSavedText] = useState(null);
+  const [base, setBase] = useState(null);
+  const [branch, setBranch] = useState(null);
+  const [check, setCheck] = useState(null);
+  const [connection, setConnection] = useState({ state: "connecting", detail: null });
+  const [liveError, setLiveError] = useState(null);
+  const [selection, setSelection] = useState(null);
+  const [codeKey, setCodeKey] = useState(0);
+  const [allSensors, setAllSensors] = useState(false);
+  const [saving, setSaving] = useState({ busy: false, notice: null, error: null, conflict: null });
+  const live = useRef(null);
+
+  const replaceDraft = useCallback((document) => {
+    draftRef.current = document;
+    setDraft(document);
+    setSavedText(JSON.stringify(document));
+    setCodeKey((k) => k + 1);
+  }, []);
+
+  useEffect(() => {
+    let cancelled = false;
+    (async () => {
+      try {
+        const detail = await getModelJson(`/models/${modelId}`);
+        let found = null;
+        try {
+          found = await platformOf(detail.document);
+        } catch (e) {
+          if (!cancelled) setLoadError(`the platform: ${e.message}`);
+        }
+        if (cancelled) return;
+        setModel(detail);
+        setPlatform(found);
+        setBase(detail.revision.id);
+        setCheck(detail.check);
+        replaceDraft(detail.document);
+      } catch (e) {
+        if (!cancelled) setLoadError(e.message);
+      }
+    })();
+    return () => {
+      cancelled = true;
+    };
+  }, [modelId, replaceDraft]);
+
+  const loaded = model !== null;
+  useEffect(() => {
+    if (!loaded) return undefined;
+    const client = new LiveCheck(modelId, {
+      draft: () => draftRef.current,
+      onAnswer: (answer) => {
+        if (answer.type === "check") {
+          setCheck(answer);
+          setLiveError(null);
+        } else {
+          const where = (answer.loc || []).join(".");
+          setLiveError(`the service refused the draft${where ? ` at ${where}` : ""}: ${answer.error}`);
+        }
+      },
+      onStatus: setConnection,
+    });
+    live.current = client;
+    return () => {
+      client.close();
+      live.current = null;
+    };
+  }, [loaded, modelId]);
+
+  /** A structural change: the whole draft goes to the checker. */
+  const change = useCallback((edit) => {
+    const next = edit(draftRef.current);
+    if (next === draftRef.current) return;
+    draftRef.current = next;
+    setDraft(next);
+    live.current?.sendDocument();
+  }, []);
+  const onMoved = useCallback((positions) => {
+    const next = edits.setPositions(draftRef.current, positions); // positions need no check
+    draftRef.current = next;
+    setDraft(next);
+  }, []);
+  const onCode = useCallback((name, code) => {
+    const next = edits.setCode(draftRef.current, name, code);
+    draftRef.current = next;
+    setDraft(next);
+    live.current?.sendCode(name, code);
+  }, []);
+  const onEdit = useCallback(
+    (edit) => change((d) => (edit.read ? edits.addRead(d, ...edit.read) : edits.addWrite(d, ...edit.write))),
+    [change],
+  );
+  const onDelete = useCallback(
+    ({ nodes, edges }) => {
+      change((d) => {
+        let next = d;
+        for (const e of edges) {
+          if (e.data?.kind === "read") next = edits.removeRead(next, e.data.processor, e.data.entry);
+          if (e.data?.kind === "write") next = edits.removeWrite(next, e.data.processor, e.data.entry);
+        }
+        for (const n of nodes) {
+          next = n.type === "processor" ? edits.removeProcessor(next, n.data.name) : edits.removeState(next, n.data.name);
+        }
+        return next;
+      });
+      if (nodes.length) setSelection(null);
+    },
+    [change],
+  );
+
+  const draftText = useMemo(() => (draft ? JSON.stringify(draft) : null), [draft]);
+  const dirty = draftText !== null && draftText !== savedText;
+  useLeaveWarning(dirty);
+
+  const save = async (message, newBranch) => {
+    const document = draftRef.current;
+    const text = JSON.stringify(document);
+    const onBranch = newBranch || branch;
+    setSaving((s) => ({ ...s, busy: true, notice: null, error: null }));
+    try {
+      const body = { base, document, message, ...(onBranch ? { branch: onBranch } : {}) };
+      const revision = await api(`/models/${modelId}/revisions`, { method: "POST", body });
+      setBase(revision.id);
+      setSavedText(text);
+      if (onBranch) setBranch(onBranch);
+      setSaving({ busy: false, notice: `saved as revision ${revision.id}`, error: null, conflict: null });
+      return true;
+    } catch (e) {
+      if (e.status === 409 && e.body?.head) {
+        setSaving({ busy: false, notice: null, error: null, conflict: { branch: e.body.branch, head: e.body.head } });
+      } else {
+        setSaving((s) => ({ ...s, busy: false, error: `not saved: ${e.message}` }));
+      }
+      return false;
+    }
+  };
+
+  const loadHead = async () => {
+    const { head, branch: headBranch } = saving.conflict;
+    setSaving((s) => ({ ...s, busy: true, error: null }));
+    try {
+      const revision = await getModelJson(`/models/${modelId}/revisions/${head.id}`);
+      replaceDraft(revision.document);
+      setBase(revision.id);
+      setBranch(headBranch === model.default_branch ? null : headBranch);
+      setSaving({ busy: false, notice: `loaded revision ${revision.id}`, error: null, conflict: null });
+      live.current?.sendDocument();
+    } catch (e) {
+      setSaving((s) => ({ ...s, busy: false, error: `not loaded: ${e.message}` }));
+    }
+  };
+
+  if (!model) {
+    return loadError ? (
+      <div className="page error" role="alert">
+        Model {modelId}: {loadError}
+      </div>
+    ) : (
+      <div className="page muted">Loading model {modelId}…</div>
+    );
+  }
+
+  const diagnostics = check?.diagnostics || [];
+  const processor = selection?.type === "processor" ? edits.findProcessor(draft, selection.name) : null;
+  const state = selection?.type === "state" ? selection.name : null;
+
+  return (
+    <div className="dd-editor" data-testid="editor">
+      <header className="dd-editor-bar">
+        <h2>{model.name}</h2>
+        <SavePanel
+          dirty={dirty}
+          busy={saving.busy}
+          base={base}
+          branch={branch}
+          notice={saving.notice}
+          error={saving.error}
+          conflict={saving.conflict}
+          onSave={save}
+          onLoadHead={loadHead}
+        />
+        <label className="dd-toggle">
+          <input type="checkbox" checked={allSensors} onChange={(e) => setAllSensors(e.target.checked)} /> all sensors
+        </label>
+      </header>
+      <StatusLine check={check} connection={connection} error={liveError || (loadError && `${loadError}`)} />
+      <div className="dd-editor-body">
+        <GraphView
+          draft={draft}
+          platform={platform}
+          check={check}
+          allSensors={allSensors}
+          onSelect={setSelection}
+          onEdit={onEdit}
+          onDelete={onDelete}
+          onMoved={onMoved}
+        />
+        <aside className="dd-side">
+          {processor && (
+            <ProcessorPanel
+              key={processor.name}
+              processor={processor}
+              codeKey={codeKey}
+              diagnostics={diagnostics}
+              onCode={(code) => onCode(processor.name, code)}
+              onField={(field, value) => change((d) => edits.setProcessorField(d, processor.name, field, value))}
+              onRemoveLink={(kind, entry) =>
+                change((d) => (kind === "read" ? edits.removeRead : edits.removeWrite)(d, processor.name, entry))
+              }
+              onDelete={() => {
+                change((d) => edits.removeProcessor(d, processor.name));
+                setSelection(null);
+              }}
+            />
+          )}
+          {state && (
+            <StatePanel
+              key={state}
+              name={state}
+              info={stateInfo(draft, platform, state)}
+              draft={draft}
+              platform={platform}
+              onClass={(cls) => change((d) => edits.setStateFields(d, state, { class: cls }))}
+              onActuator={(actuator) => change((d) => edits.setStateFields(d, state, { actuator: actuator || undefined }))}
+              onDelete={() => {
+                change((d) => edits.removeState(d, state));
+                setSelection(null);
+              }}
+            />
+          )}
+          {!processor && !state && <p className="muted">Select a processor to edit its code, or a state.</p>}
+          <section className="dd-panel">
+            <h3>Diagnostics</h3>
+            <DiagnosticList diagnostics={diagnostics} onPick={setSelection} />
+          </section>
+          <section className="dd-panel">
+            <h3>Schedule</h3>
+            <ScheduleList schedule={check?.schedule} onPick={setSelection} />
+          </section>
+          <StructurePanel
+            draft={draft}
+            platform={platform}
+            onAddProcessor={(name, kind) => {
+              change((d) => edits.addProcessor(d, name, kind));
+              setSelection({ type: "processor", name });
+            }}
+            onAddState={(name, cls, actuator) => change((d) => edits.addState(d, name, cls, actuator))}
+            onSetParameter={(name, value, previous) => change((d) => edits.setParameter(d, name, value, previous))}
+            onRemoveParameter={(name) => change((d) => edits.removeParameter(d, name))}
+          />
+        </aside>
+      </div>
+    </div>
+  );
 }

@@ -1,0 +1,91 @@
+// The checker's answer for the draft: a status line (connection, ok or the count of problems,
+// the check's time), every diagnostic, and the static schedule.
+const CONNECTION = {
+  connecting: "connecting…",
+  live: "live",
+  reconnecting: "connection lost, reconnecting (the draft is sent again)…",
+  refused: "refused",
+  closed: "closed",
+};
+
+function plural(n, word) {
+  return `${n} ${word}${n === 1 ? "" : "s"}`;
+}
+
+export function StatusLine({ check, connection, error }) {
+  const diagnostics = check?.diagnostics || [];
+  const errors = diagnostics.filter((d) => d.severity === "error").length;
+  const warnings = diagnostics.filter((d) => d.severity === "warning").length;
+  const verdict = !check ? "not checked yet" : errors ? plural(errors, "error") : "ok";
+  return (
+    <div className="dd-status" data-testid="check-status" data-ok={check ? String(!errors) : undefined}>
+      <span className={`dd-connection state-${connection.state}`} data-testid="live-status">
+        {CONNECTION[connection.state] || connection.state}
+        {connection.detail ? `: ${connection.detail}` : ""}
+      </span>
+      <span className={errors ? "error" : "dd-ok"} data-testid="check-verdict">
+        {verdict}
+        {check && warnings ? `, ${plural(warnings, "warning")}` : ""}
+      </span>
+      {check?.elapsed_ms !== undefined && <span className="muted">checked in {check.elapsed_ms} ms</span>}
+      {error && (
+        <span className="error" role="alert">
+          {error}
+        </span>
+      )}
+    </div>
+  );
+}
+
+export function DiagnosticList({ diagnostics, onPick }) {
+  if (!diagnostics?.length) return <p className="muted">No diagnostics.</p>;
+  return (
+    <table className="dd-diagnostics" data-testid="diagnostics">
+      <thead>
+        <tr>
+          <th>severity</th>
+          <th>code</th>
+          <th>message</th>
+          <th>where</th>
+          <th>line</th>
+        </tr>
+      </thead>
+      <tbody>
+        {diagnostics.map((d, i) => (
+          <tr
+            key={i}
+            className={`severity-${d.severity}`}
+            data-testid="diagnostic"
+            data-code={d.code}
+            onClick={() => (d.processor ? onPick({ type: "processor", name: d.processor }) : d.state ? onPick({ type: "state", name: d.state }) : null)}
+          >
+            <td>{d.severity}</td>
+            <td>{d.code}</td>
+            <td>{d.message}</td>
+            <td>{d.processor || d.state || ""}</td>
+            <td>{d.line ? `${d.line}:${d.column ?? ""}` : ""}</td>
+          </tr>
+        ))}
+      </tbody>
+    </table>
+  );
+}
+
+export function ScheduleList({ schedule, onPick }) {
+  if (!schedule?.length) return <p className="muted">No schedule (the model has errors, or it is not checked yet).</p>;
+  return (
+    <ol className="dd-schedule" data-testid="schedule">
+      {schedule.map((entry) => (
+        <li key={entry.processor}>
+          <button type="button" className="link" onClick={() => onPick({ type: "processor", name: entry.processor })}>
+            {entry.processor}
+          </button>{" "}
+          <span className="muted">
+            {entry.kind}
+            {entry.level ? `, level ${entry.level}` : ""}
+          </span>
+        </li>
+      ))}
+    </ol>
+  );
+}

@@ -1,0 +1,83 @@
+// The hypergraph in React Flow. The draft decides what is drawn; React Flow keeps what only the
+// view knows (measured sizes, selection, a node being dragged), merged into each new drawing.
+import { Background, Controls, MiniMap, ReactFlow } from "@xyflow/react";
+import "@xyflow/react/style.css";
+import { useCallback, useEffect, useMemo, useState } from "react";
+import { connectionEdit, draftToFlow } from "./graph.js";
+import { nodeTypes } from "./nodes.jsx";
+
+const VIEW_KEYS = ["measured", "selected", "dragging", "width", "height"];
+
+function merge(previous, fresh) {
+  const old = new Map(previous.map((item) => [item.id, item]));
+  return fresh.map((item) => {
+    const before = old.get(item.id);
+    if (!before) return item;
+    const kept = { ...item };
+    for (const key of VIEW_KEYS) if (before[key] !== undefined) kept[key] = before[key];
+    if (before.dragging) kept.position = before.position;
+    return kept;
+  });
+}
+
+function withoutRemovals(changes) {
+  for (const change of changes.getByType("remove")) changes.remove(change);
+  return changes;
+}
+
+const MINIMAP_COLOURS = {
+  sensor: "var(--sensor)",
+  sensor_var: "var(--sensor)",
+  activation: "var(--activation)",
+  target: "var(--target)",
+  actuator: "var(--actuator)",
+};
+
+export default function GraphView({ draft, platform, check, allSensors, onSelect, onEdit, onDelete, onMoved }) {
+  const flow = useMemo(() => draftToFlow(draft, platform, check, { allSensors }), [draft, platform, check, allSensors]);
+  const [nodes, setNodes] = useState(flow.nodes);
+  const [edges, setEdges] = useState(flow.edges);
+  useEffect(() => {
+    setNodes((previous) => merge(previous, flow.nodes));
+    setEdges((previous) => merge(previous, flow.edges));
+  }, [flow]);
+
+  const classes = useMemo(() => new Map(flow.nodes.filter((n) => n.type === "state").map((n) => [n.data.name, n.data.cls])), [flow]);
+  // React Flow 13 hands over a changeset. Removals go through the draft (onDelete), and the next
+  // drawing leaves the removed items out.
+  const onNodesChange = useCallback((changes) => setNodes((nds) => withoutRemovals(changes).applyTo(nds)), []);
+  const onEdgesChange = useCallback((changes) => setEdges((eds) => withoutRemovals(changes).applyTo(eds)), []);
+  const isValidConnection = useCallback((connection) => connectionEdit(connection, classes) !== null, [classes]);
+  const onConnect = useCallback((connection) => {
+    const edit = connectionEdit(connection, classes);
+    if (edit) onEdit(edit);
+  }, [classes, onEdit]);
+  const onNodeDragStop = useCallback((_event, _node, dragged) => {
+    onMoved(Object.fromEntries(dragged.map((n) => [n.data.name, [n.position.x, n.position.y]])));
+  }, [onMoved]);
+
+  return (
+    <div className="dd-graph" data-testid="graph">
+      <ReactFlow
+        nodes={nodes}
+        edges={edges}
+        nodeTypes={nodeTypes}
+        onNodesChange={onNodesChange}
+        onEdgesChange={onEdgesChange}
+        onConnect={onConnect}
+        isValidConnection={isValidConnection}
+        onDelete={onDelete}
+        onNodeDragStop={onNodeDragStop}
+        onNodeClick={(_event, node) => onSelect({ type: node.type, name: node.data.name })}
+        onPaneClick={() => onSelect(null)}
+        deleteKeyCode={["Backspace", "Delete"]}
+        fitView
+        minZoom={0.1}
+      >
+        <Background gap={20} />
+        <Controls />
+        <MiniMap pannable zoomable nodeColor={(n) => (n.type === "processor" ? "#90a4ae" : MINIMAP_COLOURS[n.data.cls] || "#bbb")} />
+      </ReactFlow>
+    </div>
+  );
+}

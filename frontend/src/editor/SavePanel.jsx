@@ -1,0 +1,92 @@
+// Saving the draft as a revision: a message and Save; when someone else saved first (409), what
+// happened, and the two ways on: keep the draft on a new branch, or load their head instead.
+import { useState } from "react";
+
+export default function SavePanel({ dirty, busy, base, branch, notice, error, conflict, onSave, onLoadHead }) {
+  const [message, setMessage] = useState("");
+  const [branchName, setBranchName] = useState("");
+  const [confirming, setConfirming] = useState(false);
+
+  const save = async (event) => {
+    event.preventDefault();
+    if (await onSave(message)) setMessage("");
+  };
+  const saveBranch = async (event) => {
+    event.preventDefault();
+    if (await onSave(message, branchName.trim())) {
+      setMessage("");
+      setBranchName("");
+    }
+  };
+  const loadHead = async () => {
+    setConfirming(false);
+    await onLoadHead();
+  };
+
+  return (
+    <div className="dd-save" data-testid="save-panel">
+      <form className="dd-save-row" onSubmit={save}>
+        <span className="muted" data-testid="base">
+          revision {base}
+          {branch ? ` on branch ${branch}` : ""}
+          {dirty ? " · unsaved changes" : ""}
+        </span>
+        <input
+          aria-label="Save message"
+          placeholder="What changed?"
+          value={message}
+          onChange={(e) => setMessage(e.target.value)}
+        />
+        <button type="submit" className="primary" disabled={busy}>
+          Save
+        </button>
+        {notice && (
+          <span className="dd-ok" role="status">
+            {notice}
+          </span>
+        )}
+        {error && (
+          <span className="error" role="alert">
+            {error}
+          </span>
+        )}
+      </form>
+      {conflict && (
+        <div className="dd-conflict" role="alert" data-testid="conflict">
+          <p>
+            The model changed meanwhile: branch {conflict.branch} moved on to revision {conflict.head.id}
+            {conflict.head.author ? ` by ${conflict.head.author}` : ""}
+            {conflict.head.message ? ` (“${conflict.head.message}”)` : ""}. Your draft was not stored; it is still
+            here.
+          </p>
+          <form className="dd-save-row" onSubmit={saveBranch}>
+            <input
+              aria-label="Branch name"
+              placeholder="new branch name"
+              value={branchName}
+              onChange={(e) => setBranchName(e.target.value)}
+            />
+            <button type="submit" disabled={busy || !branchName.trim()}>
+              Save as branch
+            </button>
+            {!confirming ? (
+              <button type="button" onClick={() => setConfirming(true)} disabled={busy}>
+                Load head
+              </button>
+            ) : (
+              <span className="dd-confirm">
+                Discard your draft and load revision {conflict.head.id}?{" "}
+                <button type="button" onClick={loadHead}>
+                  Discard draft
+                </button>{" "}
+                <button type="button" onClick={() => setConfirming(false)}>
+                  Keep draft
+                </button>
+              </span>
+            )}
+          </form>
+        </div>
+      )}
+    </div>
+  );
+}

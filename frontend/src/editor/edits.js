@@ -1,0 +1,147 @@
+// Edits of a model draft (codegen/document.py's format). Each returns a new document and leaves
+// the one it was given as it was, so that React sees every change and a failed save keeps the draft.
+
+export const PROCESSOR_KINDS = [
+  "sensor_filter",
+  "higher_activation",
+  "elementary_activation",
+  "elementary_target",
+];
+export const STATE_CLASSES = ["sensor_var", "activation", "target"];
+
+const processorsOf = (draft) => (Array.isArray(draft.processors) ? draft.processors : []);
+const statesOf = (draft) => (Array.isArray(draft.states) ? draft.states : []);
+const listOf = (value) => (Array.isArray(value) ? value : []);
+
+/** The processor called `name`, or undefined. */
+export function findProcessor(draft, name) {
+  return processorsOf(draft).find((p) => p && p.name === name);
+}
+
+function mapProcessor(draft, name, change) {
+  return {
+    ...draft,
+    processors: processorsOf(draft).map((p) => (p && p.name === name ? change(p) : p)),
+  };
+}
+
+export function setCode(draft, name, code) {
+  return mapProcessor(draft, name, (p) => ({ ...p, code }));
+}
+
+/** Set (or with `undefined`, remove) one field of a processor: kind, behavior, level, doc. */
+export function setProcessorField(draft, name, field, value) {
+  return mapProcessor(draft, name, (p) => {
+    const next = { ...p };
+    if (value === undefined) delete next[field];
+    else next[field] = value;
+    return next;
+  });
+}
+
+/** `state` (a name, or `mates.NAME`) read by processor `name`; nothing changes if it is read already. */
+export function addRead(draft, name, state) {
+  return mapProcessor(draft, name, (p) =>
+    listOf(p.reads).includes(state) ? p : { ...p, reads: [...listOf(p.reads), state] },
+  );
+}
+
+export function addWrite(draft, name, state) {
+  return mapProcessor(draft, name, (p) =>
+    listOf(p.writes).includes(state) ? p : { ...p, writes: [...listOf(p.writes), state] },
+  );
+}
+
+export function removeRead(draft, name, state) {
+  return mapProcessor(draft, name, (p) => ({ ...p, reads: listOf(p.reads).filter((r) => r !== state) }));
+}
+
+export function removeWrite(draft, name, state) {
+  return mapProcessor(draft, name, (p) => ({ ...p, writes: listOf(p.writes).filter((w) => w !== state) }));
+}
+
+function withoutLayout(draft, name) {
+  if (!draft.layout || !(name in draft.layout)) return draft;
+  const { [name]: _gone, ...layout } = draft.layout;
+  return { ...draft, layout };
+}
+
+export function removeProcessor(draft, name) {
+  return withoutLayout({ ...draft, processors: processorsOf(draft).filter((p) => !p || p.name !== name) }, name);
+}
+
+/** The state's declaration goes, and so do the reads (also `mates.NAME`) and writes of it. */
+export function removeState(draft, name) {
+  const gone = (entry) => entry === name || entry === `mates.${name}`;
+  return withoutLayout(
+    {
+      ...draft,
+      states: statesOf(draft).filter((s) => !s || s.name !== name),
+      processors: processorsOf(draft).map((p) =>
+        p && (listOf(p.reads).some(gone) || listOf(p.writes).some(gone))
+          ? { ...p, reads: listOf(p.reads).filter((r) => !gone(r)), writes: listOf(p.writes).filter((w) => !gone(w)) }
+          : p,
+      ),
+    },
+    name,
+  );
+}
+
+/** A new processor; elementary kinds belong to a behavior of their own name until the user says otherwise. */
+export function addProcessor(draft, name, kind, position) {
+  const processor = { name, kind, reads: [], writes: [], code: "" };
+  if (kind === "higher_activation") processor.level = 1;
+  if (kind.startsWith("elementary_")) processor.behavior = name;
+  return setPositions({ ...draft, processors: [...processorsOf(draft), processor] }, position ? { [name]: position } : {});
+}
+
+/** A new state; a target is bound to `actuator`. */
+export function addState(draft, name, stateClass, actuator, position) {
+  const state = { name, class: stateClass };
+  if (stateClass === "target" && actuator) state.actuator = actuator;
+  return setPositions({ ...draft, states: [...statesOf(draft), state] }, position ? { [name]: position } : {});
+}
+
+/** Editor positions `{name: [x, y]}` into the draft's layout, rounded to whole pixels. */
+export function setPositions(draft, positions) {
+  const entries = Object.entries(positions);
+  if (!entries.length) return draft;
+  const layout = { ...(draft.layout || {}) };
+  for (const [name, [x, y]] of entries) layout[name] = [Math.round(x), Math.round(y)];
+  return { ...draft, layout };
+}
+
+/** Set parameter `name` to `value`; with `previous` given and different, the parameter is renamed in place. */
+export function setParameter(draft, name, value, previous = name) {
+  const entries = Object.entries(draft.parameters || {}).map(([k, v]) => (k === previous ? [name, value] : [k, v]));
+  if (!entries.some(([k]) => k === name)) entries.push([name, value]);
+  return { ...draft, parameters: Object.fromEntries(entries) };
+}
+
+export function removeParameter(draft, name) {
+  const { [name]: _gone, ...parameters } = draft.parameters || {};
+  return { ...draft, parameters };
+}
+
+/** Names already taken by a processor, a declared state or a parameter. */
+export function takenNames(draft) {
+  return new Set([
+    ...processorsOf(draft).map((p) => p && p.name),
+    ...statesOf(draft).map((s) => s && s.name),
+    ...Object.keys(draft.parameters || {}),
+  ]);
+}
+
+/** Set (or with `undefined`, remove) fields of a declared state; only a target keeps an actuator. */
+export function setStateFields(draft, name, fields) {
+  return {
+    ...draft,
+    states: statesOf(draft).map((s) => {
+      if (s?.name !== name) return s;
+      const next = { ...s, ...fields };
+      for (const [k, v] of Object.entries(fields)) if (v === undefined) delete next[k];
+      if (next.class !== "target") delete next.actuator;
+      return next;
+    }),
+  };
+}

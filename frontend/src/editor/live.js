@@ -1,0 +1,96 @@
+// The live validation client of /ws/models/{id}/live (docs/jobs-and-monitoring.md): the whole
+// draft after a structural change, one processor's code while typing (debounced), each with a
+// `seq`; only the answer to the latest message counts. A dropped connection is opened again and
+// gets the whole draft first, since the server's draft of a new connection is the head revision.
+import { socketUrl } from "../api.js";
+
+const DEBOUNCE_MS = 150;
+const RETRY_MS = [250, 500, 1000, 2000, 4000];
+
+export class LiveCheck {
+  /**
+   * `draft()` gives the present draft; `onAnswer(answer)` gets each current check answer (or
+   * error frame); `onStatus({state, detail})` hears "connecting", "live", "reconnecting",
+   * "refused" (the server said no: close code 4000 + HTTP status) and "closed".
+   */
+  constructor(modelId, { draft, onAnswer, onStatus }) {
+    this.url = socketUrl(`/ws/models/${modelId}/live`);
+    this.draft = draft;
+    this.onAnswer = onAnswer;
+    this.onStatus = onStatus;
+    this.seq = 0;
+    this.attempt = 0;
+    this.pending = null;
+    this.timer = null;
+    this.retry = null;
+    this.socket = null;
+    this.stopped = false;
+    this.open("connecting");
+  }
+
+  open(state) {
+    this.onStatus({ state, detail: null });
+    const socket = new WebSocket(this.url);
+    this.socket = socket;
+    socket.onopen = () => {
+      this.attempt = 0;
+      this.onStatus({ state: "live", detail: null });
+      this.sendDocument();
+    };
+    socket.onmessage = (event) => {
+      let answer;
+      try {
+        answer = JSON.parse(event.data);
+      } catch {
+        return;
+      }
+      if (answer.seq === this.seq) this.onAnswer(answer); // an older answer was overtaken
+    };
+    socket.onclose = (event) => {
+      if (this.socket !== socket || this.stopped) return;
+      this.socket = null;
+      if (event.code >= 4000 && event.code < 5000) {
+        this.onStatus({ state: "refused", detail: event.reason || `closed with ${event.code}` });
+        return;
+      }
+      const wait = RETRY_MS[Math.min(this.attempt, RETRY_MS.length - 1)];
+      this.attempt += 1;
+      this.onStatus({ state: "reconnecting", detail: null });
+      this.retry = setTimeout(() => this.open("reconnecting"), wait);
+    };
+  }
+
+  send(message) {
+    this.seq += 1;
+    if (this.socket && this.socket.readyState === WebSocket.OPEN) {
+      this.socket.send(JSON.stringify({ ...message, seq: this.seq }));
+    } // else: the draft goes whole once the connection is back
+  }
+
+  /** The whole draft, now (a pending code edit is part of it). */
+  sendDocument() {
+    clearTimeout(this.timer);
+    this.pending = null;
+    this.send({ document: this.draft() });
+  }
+
+  /** One processor's code, after DEBOUNCE_MS without another edit (another processor's goes first). */
+  sendCode(processor, code) {
+    clearTimeout(this.timer);
+    if (this.pending && this.pending.processor !== processor) this.send(this.pending);
+    this.pending = { processor, code };
+    this.timer = setTimeout(() => {
+      const edit = this.pending;
+      this.pending = null;
+      if (edit) this.send(edit);
+    }, DEBOUNCE_MS);
+  }
+
+  close() {
+    this.stopped = true;
+    clearTimeout(this.timer);
+    clearTimeout(this.retry);
+    if (this.socket) this.socket.close();
+    this.socket = null;
+  }
+}
