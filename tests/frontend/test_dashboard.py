@@ -1,6 +1,7 @@
 """The monitoring dashboard (frontend/src/dashboard/) in a real browser against the real service:
-a simulation job started from the form, a run pushed through /ws/ingest with known values, a run
-that does not exist, a job that fails."""
+a simulation job started from the form and watched to its end, a run pushed through /ws/ingest
+with known values (bars, plot, window, drops, end), runs and jobs that do not exist, a job that
+fails, parameters the service refuses."""
 
 import re
 
@@ -34,9 +35,7 @@ def frame(k: int, time: float, keeper: list[float]) -> dict:
 
 def pushed_run(service, name: str) -> MonitorSource:
     """A run of our own on the service's ingest socket, described but without frames yet."""
-    source = MonitorSource(
-        f"ws://127.0.0.1:{service.port}/ws/ingest/{name}", token=token_for(service.db, "pia")
-    )
+    source = MonitorSource(f"{service.ws}/ws/ingest/{name}", token=token_for(service.db, f"pia-{name}"))
     source.describe(DESCRIPTION)
     return source
 
@@ -59,11 +58,10 @@ def test_a_simulation_started_from_the_form_streams_its_run_to_the_end(signed_in
     )
     frames = page.get_by_test_id("run-frames")
     expect(frames).not_to_have_text("0")
-    seen = frames.inner_text()
+    expect(frames).not_to_have_text(frames.inner_text())  # it counts on
     bars = robot.get_by_role("list", name="activations")
     values = bars.get_attribute("data-values")
     expect(bars).not_to_have_attribute("data-values", values, timeout=TIMEOUT_MS)  # the behaviors hand over
-    expect(frames).not_to_have_text(seen)
     expect(page.get_by_test_id("run-status")).to_have_text("ended", timeout=TIMEOUT_MS)
     expect(page.get_by_test_id("run-end")).to_have_text(re.compile(r"has ended after 200 frames"))
     expect(page.get_by_test_id("job-state")).to_have_text("succeeded", timeout=TIMEOUT_MS)
@@ -104,24 +102,36 @@ def test_a_pushed_run_shows_the_values_it_was_sent(signed_in, service):
         # 60 frames half a second apart: the plot keeps the last 10 s of simulated time (21 frames)
         source.frames([frame(10 + k, 0.2 + k * 0.5, [0.0, 1.0, 0.0, 0.5, 2.0]) for k in range(60)])
         expect(page.get_by_test_id("run-frames")).to_have_text("70")
+        expect(page.get_by_test_id("run-dropped")).to_have_text("0")  # 60 fit into the page's queue
         expect(plot).to_have_attribute("data-points", "21")
         expect(keeper.get_by_role("meter", name="a_keep")).to_have_attribute("aria-valuenow", "1")
         expect(keeper.get_by_role("list", name="activations")).to_have_attribute("data-values", "1 0")
 
+        # a robot not on the field (null) has no values
+        source.frames([{"cycle": 70, "time": 30.0, "states": [None, [1.0, 2.0]]}])
+        expect(keeper).to_contain_text("not on the field")
+        expect(keeper.get_by_role("meter", name="a_keep")).not_to_have_attribute(
+            "aria-valuenow", re.compile(".")
+        )
+        expect(keeper.get_by_test_id("series-u")).to_have_attribute("data-value", "")
+
         # a burst of 800 frames in one message overflows the page's queue of 64 in the service:
         # 736 are dropped for it, and it is told so
-        source.frames([frame(70 + k, 30.0 + k * 0.02, [0.0, 0.5, 0.5, 0.0, 0.0]) for k in range(800)])
-        expect(page.get_by_test_id("run-frames")).to_have_text("870")
+        source.frames([frame(71 + k, 30.02 + k * 0.02, [0.0, 0.5, 0.5, 0.0, 0.0]) for k in range(800)])
+        expect(page.get_by_test_id("run-frames")).to_have_text("871")
         expect(page.get_by_test_id("run-dropped")).to_have_text("736")
         expect(keeper.get_by_role("list", name="activations")).to_have_attribute("data-values", "0.5 0.5")
     finally:
         source.close()
     expect(page.get_by_test_id("run-status")).to_have_text("ended")
-    expect(page.get_by_test_id("run-end")).to_have_text("The run pushed has ended after 870 frames.")
+    expect(page.get_by_test_id("run-end")).to_have_text("The run pushed has ended after 871 frames.")
 
 
 def test_a_run_that_does_not_exist_says_so_by_name_and_reconnect_finds_it_once_it_does(signed_in, service):
     page = signed_in
+    page.goto("/#/monitor/job-999")  # the run of a job that does not exist either
+    expect(page.get_by_test_id("run-error")).to_have_text("Run job-999: no live run job-999 (code 4404).")
+    expect(page.get_by_test_id("job-status")).to_have_text("Job 999: no job 999")
     page.goto("/#/monitor/late")
     expect(page.get_by_role("alert")).to_have_text("Run late: no live run late (code 4404).")
     expect(page.get_by_test_id("run-status")).to_have_text("closed")
