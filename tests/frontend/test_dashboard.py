@@ -10,7 +10,7 @@ from playwright.sync_api import expect
 
 from backend.core.config import REPO_ROOT as REPO
 from backend.monitoring.source import MonitorSource
-from tests.backend.live_server import token_for
+from tests.backend.live_server import token_for, wait_for
 from tests.frontend.conftest import TIMEOUT_MS
 
 KEEPER = {
@@ -169,3 +169,16 @@ def test_bad_parameters_are_refused_naming_the_field(signed_in):
     page.get_by_role("button", name="Start simulation").click()
     expect(page.get_by_role("alert")).to_contain_text("params.speed")
     expect(page).to_have_url(re.compile(r"#/monitor$"))
+
+
+def test_a_run_without_its_source_yet_waits_and_says_so_if_it_ends_before_it_starts(signed_in, service):
+    page = signed_in
+    hub = service.app.state.hub
+    hub.open("quiet", source="job", with_key=True)  # as a simulation job opens its run
+    page.goto("/#/monitor/quiet")
+    expect(page.get_by_test_id("run-status")).to_have_text("waiting for the run to start")
+    expect(page.get_by_test_id("run-frames")).to_have_text("0")
+    wait_for(lambda: hub.get("quiet").subscribers)  # the page's socket is open before it subscribes
+    hub.close_soon("quiet")  # as the run of a job that failed before streaming goes
+    expect(page.get_by_test_id("run-end")).to_have_text("The run quiet ended before it started.")
+    expect(page.get_by_test_id("run-status")).to_have_text("ended")
