@@ -74,3 +74,171 @@ def test_an_error_typed_into_a_processor_is_listed_marked_and_gone_once_fixed(si
     expect(node).to_have_attribute("data-errors", "0")
     expect(page.get_by_test_id("check-verdict")).to_have_text("ok")
     expect(panel.locator(".cm-lintRange-error")).to_have_count(0)
+
+
+def type_at_end_of(page, text, typed):
+    """Put the cursor at the end of the code line showing `text` and type `typed`."""
+    code_editor(page).get_by_text(text).click()
+    page.keyboard.press("End")
+    page.keyboard.type(typed)
+
+
+def save(page, message):
+    page.get_by_label("Save message").fill(message)
+    page.get_by_role("button", name="Save", exact=True).click()
+
+
+def test_saving_stores_a_revision_with_the_draft_and_keeps_the_types_of_numbers(signed_in):
+    page = signed_in
+    model_id = open_model(page)
+    before, _ = head_document(page, model_id)
+    page.get_by_test_id("processor-avoid_obstacle").click()
+    type_at_end_of(page, "w_avoid = 0.0;", " // stand still")
+    expect(page.get_by_test_id("base")).to_contain_text("unsaved changes")
+    save(page, "comment the corner behavior")
+    expect(page.get_by_role("status")).to_contain_text("saved as revision")
+    expect(page.get_by_test_id("base")).not_to_contain_text("unsaved changes")
+    head, document = head_document(page, model_id)
+    assert head != before
+    expect(page.get_by_test_id("base")).to_have_text(f"revision {head}")
+    code = next(p["code"] for p in document["processors"] if p["name"] == "avoid_obstacle")
+    assert "w_avoid = 0.0; // stand still" in code
+    revision = page.request.get(f"/api/models/{model_id}/revisions/{head}").json()
+    assert revision["message"] == "comment the corner behavior"
+    assert revision["parent"] == before
+    # 2.0 in the YAML is a float parameter; a browser round trip must not make it the int 2.
+    assert isinstance(document["parameters"]["H"], float)
+    assert isinstance(document["states"][12]["init"], float)  # a_keep, init: 1.0
+
+
+def test_a_concurrent_save_gives_a_conflict_that_keeps_the_draft_and_it_can_go_on_a_branch(signed_in):
+    page = signed_in
+    model_id = open_model(page)
+    base, document = head_document(page, model_id)
+    theirs = page.request.post(
+        f"/api/models/{model_id}/revisions",
+        data={"base": base, "document": {**document, "doc": "changed elsewhere"}, "message": "their change"},
+    )
+    assert theirs.status == 201, theirs.text()
+    their_head = theirs.json()["id"]
+
+    page.get_by_test_id("processor-avoid_obstacle").click()
+    type_at_end_of(page, "w_avoid = 0.0;", " // mine")
+    save(page, "my change")
+    conflict = page.get_by_test_id("conflict")
+    expect(conflict).to_contain_text(f"moved on to revision {their_head}")
+    expect(conflict).to_contain_text("their change")
+    expect(code_editor(page)).to_contain_text("w_avoid = 0.0; // mine")  # the draft is still there
+    expect(page.get_by_test_id("base")).to_contain_text("unsaved changes")
+    assert head_document(page, model_id)[0] == their_head  # nothing was stored
+
+    page.get_by_label("Branch name").fill("keeper/mine")
+    page.get_by_role("button", name="Save as branch").click()
+    expect(conflict).to_have_count(0)
+    expect(page.get_by_test_id("base")).to_contain_text("on branch keeper/mine")
+    branches = {b["name"]: b["head"] for b in page.request.get(f"/api/models/{model_id}/branches").json()}
+    mine = branches["keeper/mine"]
+    revision = page.request.get(f"/api/models/{model_id}/revisions/{mine}").json()
+    assert revision["parent"] == base and revision["branch"] == "keeper/mine"
+    code = next(p["code"] for p in revision["document"]["processors"] if p["name"] == "avoid_obstacle")
+    assert "// mine" in code
+    assert head_document(page, model_id)[0] == their_head  # the default branch is theirs still
+
+    # Saving again goes on the branch, after the revision just saved.
+    type_at_end_of(page, "u_avoid = 0.0;", " // again")
+    save(page, "more of mine")
+    expect(page.get_by_role("status")).to_contain_text("saved as revision")
+    again = {b["name"]: b["head"] for b in page.request.get(f"/api/models/{model_id}/branches").json()}
+    assert again["keeper/mine"] != mine
+    assert (
+        page.request.get(f"/api/models/{model_id}/revisions/{again['keeper/mine']}").json()["parent"] == mine
+    )
+
+
+def test_load_head_after_a_conflict_asks_first_and_then_replaces_the_draft(signed_in):
+    page = signed_in
+    model_id = open_model(page)
+    base, document = head_document(page, model_id)
+    processors = [
+        {**p, "code": "u_avoid = 0.0; // theirs\nw_avoid = 0.0;\n"} if p["name"] == "avoid_obstacle" else p
+        for p in document["processors"]
+    ]
+    theirs = page.request.post(
+        f"/api/models/{model_id}/revisions",
+        data={"base": base, "document": {**document, "processors": processors}, "message": "theirs"},
+    )
+    assert theirs.status == 201, theirs.text()
+    page.get_by_test_id("processor-avoid_obstacle").click()
+    type_at_end_of(page, "w_avoid = 0.0;", " // mine")
+    save(page, "mine")
+    page.get_by_role("button", name="Load head").click()
+    page.get_by_role("button", name="Keep draft").click()
+    expect(code_editor(page)).to_contain_text("// mine")
+    page.get_by_role("button", name="Load head").click()
+    page.get_by_role("button", name="Discard draft").click()
+    expect(page.get_by_test_id("conflict")).to_have_count(0)
+    expect(code_editor(page)).to_contain_text("u_avoid = 0.0; // theirs")
+    expect(code_editor(page)).not_to_contain_text("// mine")
+    expect(page.get_by_test_id("base")).to_have_text(f"revision {theirs.json()['id']}")
+
+
+def drag(page, locator, dx, dy):
+    box = locator.bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + dx / 2, y + dy / 2, steps=5)
+    page.mouse.move(x + dx, y + dy, steps=5)
+    page.mouse.up()
+
+
+def test_dragging_a_node_and_saving_stores_a_layout_only_change(signed_in):
+    page = signed_in
+    model_id = open_model(page)
+    base, document = head_document(page, model_id)
+    assert document["layout"]["goalie"] == [340, 200]
+    drag(page, page.get_by_test_id("processor-goalie"), 0, 120)
+    expect(page.get_by_test_id("base")).to_contain_text("unsaved changes")
+    save(page, "move the goalie down")
+    expect(page.get_by_role("status")).to_contain_text("saved as revision")
+    head, stored = head_document(page, model_id)
+    x, y = stored["layout"]["goalie"]
+    assert abs(x - 340) <= 2 and y > 230, stored["layout"]["goalie"]
+    diff = page.request.get(f"/api/models/{model_id}/diff?base={base}&head={head}").json()
+    assert diff["layout_only"], diff
+
+
+def connect(page, source, target):
+    """Draw a connection from node `source`'s output handle to node `target`'s input handle."""
+    drag_from = page.locator(f'.react-flow__node[data-id="{source}"] .react-flow__handle.source')
+    drop_on = page.locator(f'.react-flow__node[data-id="{target}"] .react-flow__handle.target')
+    a, b = drag_from.bounding_box(), drop_on.bounding_box()
+    page.mouse.move(a["x"] + a["width"] / 2, a["y"] + a["height"] / 2)
+    page.mouse.down()
+    page.mouse.move(b["x"] + b["width"] / 2, b["y"] + b["height"] / 2, steps=10)
+    page.mouse.up()
+
+
+def test_connecting_handles_adds_reads_and_writes_and_removing_them_is_checked_live(signed_in):
+    page = signed_in
+    model_id = open_model(page)
+    connect(page, "s:theta", "p:avoid_obstacle")
+    page.get_by_test_id("processor-avoid_obstacle").click()
+    panel = page.get_by_test_id("processor-panel")
+    expect(panel.get_by_role("button", name="remove reads theta")).to_be_visible()
+    # The checker got the new draft: the read of theta that no code uses is a warning.
+    expect(page.get_by_test_id("check-verdict")).to_have_text("ok, 1 warning")
+    expect(page.get_by_test_id("diagnostic").filter(has_text="theta")).to_contain_text("warning")
+    # A second writer of a_keep is an error the checker reports at once.
+    connect(page, "p:avoid_obstacle", "s:a_keep")
+    expect(panel.get_by_role("button", name="remove writes a_keep")).to_be_visible()
+    expect(page.get_by_test_id("check-verdict")).to_have_text(re.compile(r"^\d+ errors?"))
+    expect(page.get_by_test_id("diagnostic").filter(has_text="a_keep").first).to_contain_text("error")
+    expect(page.get_by_test_id("processor-avoid_obstacle")).to_have_class(re.compile("has-errors"))
+    panel.get_by_role("button", name="remove writes a_keep").click()
+    expect(page.get_by_test_id("check-verdict")).to_have_text("ok, 1 warning")
+    save(page, "avoid reads theta")
+    expect(page.get_by_role("status")).to_contain_text("saved as revision")
+    _, stored = head_document(page, model_id)
+    avoid = next(p for p in stored["processors"] if p["name"] == "avoid_obstacle")
+    assert avoid["reads"] == ["theta"] and avoid["writes"] == ["u_avoid", "w_avoid"]
