@@ -242,3 +242,81 @@ def test_connecting_handles_adds_reads_and_writes_and_removing_them_is_checked_l
     _, stored = head_document(page, model_id)
     avoid = next(p for p in stored["processors"] if p["name"] == "avoid_obstacle")
     assert avoid["reads"] == ["theta"] and avoid["writes"] == ["u_avoid", "w_avoid"]
+
+
+def test_a_dropped_connection_reconnects_and_sends_the_draft_again(signed_in):
+    page = signed_in
+    sockets = []  # the page's side of each live connection
+    allowed = {"connect": True}
+
+    def live(ws):
+        sockets.append(ws)
+        if allowed["connect"]:
+            ws.connect_to_server()  # and pass every message through
+        else:
+            ws.close(code=1013, reason="try again later")
+
+    page.route_web_socket(re.compile(r"/ws/models/\d+/live$"), live)
+    open_model(page)
+    page.get_by_test_id("processor-avoid_obstacle").click()
+    code_editor(page).get_by_text("u_avoid = 0.0;").click()
+    page.keyboard.press("End")
+    page.keyboard.press("Backspace")
+    page.keyboard.type(" +;")
+    expect(page.get_by_test_id("diagnostic").filter(has_text="E100")).to_have_count(1)
+
+    allowed["connect"] = False
+    sockets[-1].close(code=1012, reason="service restart")
+    expect(page.get_by_test_id("live-status")).to_contain_text("reconnecting")
+    expect(page.get_by_test_id("live-status")).to_contain_text("attempt 2")  # the first retry was refused
+    # Fixed while the service cannot be reached: nothing can check it yet ...
+    for _ in " +;":
+        page.keyboard.press("Backspace")
+    page.keyboard.type(";")
+    expect(page.get_by_test_id("diagnostic").filter(has_text="E100")).to_have_count(1)
+    # ... and once the connection is back, the whole draft goes again and the error is gone.
+    allowed["connect"] = True
+    expect(page.get_by_test_id("live-status")).to_have_text("live")
+    expect(page.get_by_test_id("diagnostic").filter(has_text="E100")).to_have_count(0)
+    expect(page.get_by_test_id("check-verdict")).to_have_text("ok")
+    assert len(sockets) >= 3
+
+
+def test_adding_a_processor_a_state_and_a_parameter_and_deleting_a_node(signed_in):
+    page = signed_in
+    model_id = open_model(page)
+    structure = page.get_by_test_id("structure-panel")
+    structure.get_by_label("State name").fill("u_kick")
+    structure.get_by_label("State class").select_option("target")
+    structure.get_by_label("Target actuator").select_option("kick")
+    structure.get_by_role("button", name="Add state").click()
+    expect(page.get_by_test_id("state-u_kick")).to_be_visible()
+    # u_kick has no writer yet: the checker says so.
+    expect(page.get_by_test_id("diagnostic").filter(has_text="u_kick").first).to_be_visible()
+
+    structure.get_by_label("Processor name").fill("kicker")
+    structure.get_by_label("Processor kind").select_option("elementary_target")
+    structure.get_by_role("button", name="Add processor").click()
+    expect(page.get_by_test_id("processor-kicker")).to_be_visible()
+    expect(page.get_by_test_id("processor-panel")).to_contain_text("kicker")
+    structure.get_by_label("Processor name").fill("kicker")
+    structure.get_by_role("button", name="Add processor").click()
+    expect(structure.get_by_role("alert")).to_have_text("kicker is taken")
+
+    structure.get_by_label("New parameter name").fill("KICK_POWER")
+    structure.get_by_label("New parameter value").fill("1.0")
+    structure.get_by_role("button", name="Add", exact=True).click()
+    expect(page.get_by_test_id("parameter-KICK_POWER")).to_be_visible()
+    page.get_by_label("value of GAMMA").fill("0.2")
+    page.get_by_label("value of GAMMA").press("Enter")
+
+    page.get_by_test_id("processor-kicker").click()
+    page.keyboard.press("Delete")
+    expect(page.get_by_test_id("processor-kicker")).to_have_count(0)
+    save(page, "a kick target and a parameter")
+    expect(page.get_by_role("status")).to_contain_text("saved as revision")
+    _, stored = head_document(page, model_id)
+    assert {"name": "u_kick", "class": "target", "actuator": "kick"} in stored["states"]
+    assert "kicker" not in {p["name"] for p in stored["processors"]}
+    assert stored["parameters"]["GAMMA"] == 0.2
+    assert stored["parameters"]["KICK_POWER"] == 1.0 and isinstance(stored["parameters"]["KICK_POWER"], float)

@@ -3,7 +3,7 @@
 const CONNECTION = {
   connecting: "connecting…",
   live: "live",
-  reconnecting: "connection lost, reconnecting (the draft is sent again)…",
+  reconnecting: "connection lost, reconnecting; the draft is sent again once it is back",
   refused: "refused",
   closed: "closed",
 };
@@ -21,7 +21,7 @@ export function StatusLine({ check, connection, error }) {
     <div className="dd-status" data-testid="check-status" data-ok={check ? String(!errors) : undefined}>
       <span className={`dd-connection state-${connection.state}`} data-testid="live-status">
         {CONNECTION[connection.state] || connection.state}
-        {connection.detail ? `: ${connection.detail}` : ""}
+        {connection.detail ? (connection.state === "reconnecting" ? ` (${connection.detail})` : `: ${connection.detail}`) : ""}
       </span>
       <span className={errors ? "error" : "dd-ok"} data-testid="check-verdict">
         {verdict}

@@ -33,11 +33,11 @@ export class LiveCheck {
     const socket = new WebSocket(this.url);
     this.socket = socket;
     socket.onopen = () => {
-      this.attempt = 0;
       this.onStatus({ state: "live", detail: null });
       this.sendDocument();
     };
     socket.onmessage = (event) => {
+      this.attempt = 0; // the service answers: the next drop starts the retries afresh
       let answer;
       try {
         answer = JSON.parse(event.data);
@@ -55,7 +55,7 @@ export class LiveCheck {
       }
       const wait = RETRY_MS[Math.min(this.attempt, RETRY_MS.length - 1)];
       this.attempt += 1;
-      this.onStatus({ state: "reconnecting", detail: null });
+      this.onStatus({ state: "reconnecting", detail: `attempt ${this.attempt}` });
       this.retry = setTimeout(() => this.open("reconnecting"), wait);
     };
   }
