@@ -38,7 +38,7 @@ NAMING_CONVENTION = {
 
 ROLES = ("owner", "editor", "reviewer", "viewer")
 REVIEW_STATES = ("open", "approved", "changes_requested")
-JOB_STATES = ("queued", "running", "succeeded", "failed")
+JOB_STATES = ("queued", "running", "succeeded", "failed", "cancelled")
 
 
 def utcnow() -> datetime:

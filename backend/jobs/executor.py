@@ -6,11 +6,16 @@
 Both run the same function, `backend.jobs.kinds.run_job`, and report progress the same way: the job
 calls `progress(fraction, message)`, the executor carries it back to this process and calls the
 `on_progress(job_id, fraction, message)` it was built with (from another thread).
+
+Stopping is cooperative: `cancel(job_id)` raises a flag the worker sees, and the job's next
+progress() call raises JobCancelled inside the job, so the job function unwinds through its own `finally` blocks (temporary files, monitoring streams).
+Local workers read the flag from shared memory, Dask workers from a distributed Event.
 """
 
 from __future__ import annotations
 
 import logging
+import math
 import multiprocessing
 import os
 import threading
@@ -21,7 +26,7 @@ from concurrent.futures import Future, ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 
 from backend.jobs.kinds import run_job
-from backend.jobs.spec import JobOutcome, JobSpec
+from backend.jobs.spec import JobCancelled, JobOutcome, JobSpec
 
 logger = logging.getLogger(__name__)
 
@@ -44,17 +49,29 @@ class Executor(ABC):
     def submit(self, spec: JobSpec) -> Future[JobOutcome]: ...
 
     @abstractmethod
+    def cancel(self, job_id: int) -> None:
+        """Ask job `job_id` to stop: queued, it stops before its first step; running, at its next
+        progress report. Thread-safe; the job's future then fails with JobCancelled."""
+
+    @abstractmethod
+    def forget(self, job_id: int) -> None:
+        """Drop what `cancel(job_id)` left behind, once the job's future is done."""
+
+    @abstractmethod
     def shutdown(self) -> None: ...
 
 
-class _Throttle:
-    """progress(fraction, message) that forwards the first and last report and at most one
-    every PROGRESS_INTERVAL_S in between."""
+class _Reporter:
+    """The progress(fraction, message) a job function gets. It stops the job (raises inside it)
+    once the job is cancelled, then forwards the first and last report and
+    at most one every PROGRESS_INTERVAL_S in between."""
 
-    def __init__(self, send: Callable[[float, str], None]):
-        self.send, self.last = send, 0.0
+    def __init__(self, spec: JobSpec, send: Callable[[float, str], None], cancelled: Callable[[], bool]):
+        self.spec, self.send, self.cancelled, self.last = spec, send, cancelled, 0.0
 
     def __call__(self, fraction: float, message: str) -> None:
+        if self.cancelled():
+            raise JobCancelled()
         now = time.monotonic()
         if fraction <= 0.0 or fraction >= 1.0 or now - self.last >= PROGRESS_INTERVAL_S:
             self.last = now
@@ -63,18 +80,28 @@ class _Throttle:
 
 # --- local worker processes ---------------------------------------------------------------------
 
+# Cancelled job ids in shared memory, job `j` in slot j % CANCEL_SLOTS: one aligned read per
+# progress call. A cancel is lost only if job j + k * CANCEL_SLOTS is cancelled before job j
+# reaches its next report; the job row says cancelled either way (the service decides that).
+CANCEL_SLOTS = 4096
+
 _worker_queue = None
+_worker_cancelled = None
 
 
-def _init_worker(queue) -> None:
-    global _worker_queue
-    _worker_queue = queue
+def _init_worker(queue, cancelled) -> None:
+    global _worker_queue, _worker_cancelled
+    _worker_queue, _worker_cancelled = queue, cancelled
 
 
 def _run_local(spec: JobSpec) -> JobOutcome:
     """Entry point in a worker process: progress goes back over the pool's queue."""
-    queue = _worker_queue
-    return run_job(spec, _Throttle(lambda f, m: queue.put((spec.job_id, f, m))))
+    queue, cancelled, slot = _worker_queue, _worker_cancelled, spec.job_id % CANCEL_SLOTS
+
+    def send(fraction: float, message: str) -> None:
+        queue.put((spec.job_id, fraction, message))
+
+    return run_job(spec, _Reporter(spec, send, lambda: cancelled[slot] == spec.job_id))
 
 
 class LocalExecutor(Executor):
@@ -89,6 +116,9 @@ class LocalExecutor(Executor):
         self._context = multiprocessing.get_context("forkserver")
         self._context.set_forkserver_preload(["backend.jobs.kinds"])
         self._queue = self._context.Queue()
+        # lock=False: single aligned int64 writes and reads, and no semaphore to leak at exit
+        self._cancelled = self._context.Array("q", CANCEL_SLOTS, lock=False)
+        self._futures: dict[int, Future[JobOutcome]] = {}
         self._lock = threading.Lock()
         self._pool = self._new_pool()
         self._drain = threading.Thread(target=self._forward_progress, name="dd-job-progress", daemon=True)
@@ -96,7 +126,10 @@ class LocalExecutor(Executor):
 
     def _new_pool(self) -> ProcessPoolExecutor:
         return ProcessPoolExecutor(
-            self.workers, mp_context=self._context, initializer=_init_worker, initargs=(self._queue,)
+            self.workers,
+            mp_context=self._context,
+            initializer=_init_worker,
+            initargs=(self._queue, self._cancelled),
         )
 
     def _forward_progress(self) -> None:
@@ -112,13 +145,29 @@ class LocalExecutor(Executor):
     def submit(self, spec: JobSpec) -> Future[JobOutcome]:
         with self._lock:
             try:
-                return self._pool.submit(_run_local, spec)
+                future = self._pool.submit(_run_local, spec)
             except BrokenProcessPool:
                 # A worker died (killed, out of memory); its job failed with it. Start afresh.
                 logger.warning("the job worker pool was broken; starting a new one")
                 self._pool.shutdown(wait=False, cancel_futures=True)
                 self._pool = self._new_pool()
-                return self._pool.submit(_run_local, spec)
+                future = self._pool.submit(_run_local, spec)
+            self._futures[spec.job_id] = future
+        future.add_done_callback(lambda _done: self._futures.pop(spec.job_id, None))
+        return future
+
+    def cancel(self, job_id: int) -> None:
+        self._cancelled[job_id % CANCEL_SLOTS] = job_id
+        future = self._futures.get(job_id)
+        if future is not None:
+            # Still in the pool's own queue: it never reaches a worker. Already handed to one (the
+            # pool passes a job on before a worker is free), it stops at its first report.
+            future.cancel()
+
+    def forget(self, job_id: int) -> None:
+        slot = job_id % CANCEL_SLOTS
+        if self._cancelled[slot] == job_id:
+            self._cancelled[slot] = 0
 
     def shutdown(self) -> None:
         """Cancel queued jobs and stop running ones: a server that stops does not wait for them."""
@@ -150,6 +199,27 @@ class LocalExecutor(Executor):
 DASK_TOPIC = "dd-job-progress"
 
 
+def cancel_event_name(job_id: int) -> str:
+    return f"dd-job-cancel-{job_id}"
+
+
+class _DaskCancelled:
+    """Whether the job's distributed Event is set; asked of the scheduler at most every
+    PROGRESS_INTERVAL_S, since each question is a round trip."""
+
+    def __init__(self, job_id: int):
+        from distributed import Event
+
+        self.event, self.last, self.answer = Event(cancel_event_name(job_id)), -math.inf, False
+
+    def __call__(self) -> bool:
+        now = time.monotonic()
+        if not self.answer and now - self.last >= PROGRESS_INTERVAL_S:
+            self.last = now
+            self.answer = bool(self.event.is_set())
+        return self.answer
+
+
 def _run_dask(spec: JobSpec) -> JobOutcome:
     """Entry point on a Dask worker: progress goes back as worker events on DASK_TOPIC."""
     from distributed import get_worker
@@ -159,7 +229,7 @@ def _run_dask(spec: JobSpec) -> JobOutcome:
     def send(fraction: float, message: str) -> None:
         worker.log_event(DASK_TOPIC, {"job": spec.job_id, "progress": fraction, "message": message})
 
-    return run_job(spec, _Throttle(send))
+    return run_job(spec, _Reporter(spec, send, _DaskCancelled(spec.job_id)))
 
 
 class DaskExecutor(Executor):
@@ -196,6 +266,18 @@ class DaskExecutor(Executor):
 
         remote.add_done_callback(copy)
         return done
+
+    def cancel(self, job_id: int) -> None:
+        # Not client.cancel(): a running Dask task cannot be interrupted, and a queued one that
+        # starts stops at its first report anyway.
+        from distributed import Event
+
+        Event(cancel_event_name(job_id), client=self.client).set()
+
+    def forget(self, job_id: int) -> None:
+        from distributed import Event
+
+        Event(cancel_event_name(job_id), client=self.client).clear()  # clearing deletes it
 
     def shutdown(self) -> None:
         self.client.unsubscribe_topic(DASK_TOPIC)

@@ -7,6 +7,9 @@ and come back to `GET /api/jobs/{id}`. The app keeps one service (`app.state.job
 
 One server process runs the jobs of a database: at startup, queued and running jobs are what a
 previous process left behind, and `recover()` fails them with RESTARTED.
+
+`cancel()` goes through the writer thread too: a queued job is cancelled at once, a running one
+is asked to stop (executor.cancel) and becomes "cancelled" when its worker has stopped it.
 """
 
 from __future__ import annotations
@@ -18,6 +21,7 @@ import threading
 from collections.abc import Callable
 from concurrent.futures import CancelledError, Future
 from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass
 from typing import Any
 
 from sqlalchemy import select, update
@@ -27,14 +31,29 @@ from backend.artifacts import store_blob
 from backend.core.db import Database
 from backend.jobs.events import JobEvents
 from backend.jobs.executor import Executor, OnProgress, make_executor
-from backend.jobs.spec import RESTARTED, JobFailed, JobOutcome, JobSpec
+from backend.jobs.spec import RESTARTED, JobCancelled, JobFailed, JobOutcome, JobSpec
 from backend.models import Job, Revision, User, utcnow
 
 logger = logging.getLogger(__name__)
 
 UNFINISHED = ("queued", "running")
-TERMINAL = ("succeeded", "failed")
+TERMINAL = ("succeeded", "failed", "cancelled")
 STOPPED = "server stopped while the job ran"
+# How long a cancel request waits for the writer thread before the API gives up (503).
+CANCEL_WAIT_S = 30.0
+
+
+def cancelled_by(name: str) -> str:
+    return f"cancelled by {name}"
+
+
+@dataclass(frozen=True)
+class CancelAnswer:
+    """What `JobService.cancel` did: "cancelled" (it was queued), "stopping" (it runs and stops at
+    its next report) or "ended" (nothing to cancel); `state` is the job's state after it."""
+
+    outcome: str
+    state: str
 
 
 def json_safe(value: Any) -> Any:
@@ -71,6 +90,7 @@ class JobService:
         self.events = JobEvents()
         self._writes: queue.Queue = queue.Queue()
         self._submitted: set[int] = set()
+        self._cancels: dict[int, str] = {}  # running jobs asked to stop: who asked
         self._stopping = False
         self._writer = threading.Thread(target=self._write_loop, name="dd-job-writer", daemon=True)
         self._writer.start()
@@ -154,6 +174,50 @@ class JobService:
         future.add_done_callback(lambda done, job_id=job.id: self._writes.put(("done", job_id, done)))
         return job
 
+    # --- cancelling -------------------------------------------------------------------------------
+
+    def cancel(self, job_id: int, by: str) -> CancelAnswer:
+        """Cancel job `job_id` on behalf of user `by` (see CancelAnswer); TimeoutError if the writer
+        thread does not get to it within CANCEL_WAIT_S."""
+        answer: Future[CancelAnswer] = Future()
+        self._writes.put(("cancel", job_id, by, answer))
+        return answer.result(timeout=CANCEL_WAIT_S)
+
+    def _write_cancel(self, job_id: int, by: str, answer: Future) -> None:
+        try:
+            answer.set_result(self._cancel(job_id, by))
+        except BaseException as exc:
+            answer.set_exception(exc)
+            raise
+
+    def _cancel(self, job_id: int, by: str) -> CancelAnswer:
+        with self.db.begin() as session:
+            job = session.get(Job, job_id)
+            if job is None or job.state not in UNFINISHED:
+                return CancelAnswer("ended", job.state if job is not None else "gone")
+            if job_id in self._cancels:
+                return CancelAnswer("stopping", job.state)
+            # Also for a queued job, whose row is final now: executor.forget once its future is done.
+            self._cancels[job_id] = by
+            finished = job.state == "queued"
+            if finished:  # whatever its worker still does with it is ignored
+                reason = cancelled_by(by)
+                job.state, job.error, job.message, job.finished_at = "cancelled", reason, reason, utcnow()
+            else:
+                job.message = f"cancelling (requested by {by})"
+            event, state = snapshot(job), job.state
+        try:
+            self.executor.cancel(job_id)  # after the commit: Dask asks its scheduler
+        except Exception:  # the row says what the user asked for all the same
+            logger.exception("could not signal the cancel of job %s to its executor", job_id)
+        self.events.publish(job_id, event)
+        if finished:
+            self._submitted.discard(job_id)
+            if self.on_finished is not None:
+                self.on_finished(job_id)
+            return CancelAnswer("cancelled", state)
+        return CancelAnswer("stopping", state)
+
     # --- the writer thread ------------------------------------------------------------------------
 
     def _on_progress(self, job_id: int, fraction: float, message: str) -> None:
@@ -167,6 +231,8 @@ class JobService:
             try:
                 if item[0] == "progress":
                     self._write_progress(*item[1:])
+                elif item[0] == "cancel":
+                    self._write_cancel(*item[1:])
                 else:
                     self._write_outcome(*item[1:])
             except Exception:
@@ -179,7 +245,9 @@ class JobService:
                 return
             if job.state == "queued":
                 job.state, job.started_at = "running", utcnow()
-            job.progress, job.message = fraction, message[:2000]
+            job.progress = fraction
+            if job_id not in self._cancels:  # else the message keeps saying that it is cancelling
+                job.message = message[:2000]
             event = snapshot(job)
         self.events.publish(job_id, event)
 
@@ -187,8 +255,18 @@ class JobService:
         outcome: JobOutcome | None = None
         error: str | None = None
         partial: dict[str, Any] | None = None
+        cancelled_by_user = self._cancels.pop(job_id, None)
+        if cancelled_by_user is not None:
+            try:
+                self.executor.forget(job_id)
+            except Exception:
+                logger.exception("could not forget the cancel of job %s", job_id)
+        state = "failed"
         try:
             outcome = future.result()
+        except JobCancelled:
+            # Stopped by its worker at our request: nothing it made is kept, not even a partial result.
+            state, error = "cancelled", cancelled_by(cancelled_by_user or "the server")
         except JobFailed as exc:
             error, partial = exc.reason, exc.result
         except CancelledError:
@@ -213,7 +291,7 @@ class JobService:
                 job.state, job.progress, job.result = "succeeded", 1.0, json_safe(outcome.result)
                 job.message = f"{job.kind} succeeded, {len(outcome.files)} files"
             else:
-                job.state, job.error, job.message = "failed", error, error
+                job.state, job.error, job.message = state, error, error
                 job.result = json_safe(partial) if partial is not None else None
             job.finished_at = utcnow()
             event = snapshot(job)

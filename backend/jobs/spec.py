@@ -59,3 +59,14 @@ class JobFailed(Exception):
     def __reduce__(self):
         # Keep the reason and the result across the process boundary.
         return (JobFailed, (self.reason, self.result))
+
+
+class JobCancelled(JobFailed):
+    """Raised inside the job by its progress() call once the job was cancelled; the service
+    records who cancelled it."""
+
+    def __init__(self, reason: str = "cancelled"):
+        super().__init__(reason)
+
+    def __reduce__(self):
+        return (JobCancelled, (self.reason,))

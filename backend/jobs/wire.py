@@ -8,7 +8,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field
 
 JobKind = Literal["check", "generate", "build", "simulate", "benchmark"]
-JobState = Literal["queued", "running", "succeeded", "failed"]
+JobState = Literal["queued", "running", "succeeded", "failed", "cancelled"]
 Target = Literal["python", "cpp", "protocol", "docs", "monitor", "all"]
 # Shipped scenario names only (sim/scenarios/NAME.yaml): a job never opens a path a client chose.
 ScenarioName = Field(default="penalty", pattern=r"^[a-z0-9][a-z0-9_-]{0,63}$")
@@ -89,6 +89,13 @@ class JobPublic(BaseModel):
     finished_at: datetime | None
     artifacts: list[ArtifactPublic]
     run: str | None = Field(default=None, description="the live run of a simulate job: /ws/runs/{run}")
+
+
+class JobEnded(BaseModel):
+    """The answer to cancelling a job that has ended already (409)."""
+
+    detail: str
+    state: JobState | str
 
 
 class RunPublic(BaseModel):

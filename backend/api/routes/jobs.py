@@ -1,8 +1,8 @@
 """Jobs: generate, build, simulate, benchmark (and check) a revision in the background.
 
-Creating a job takes the editor or owner role on the model, reading it the viewer role. The job
-runs on the executor (backend/jobs/executor.py) whether or not its client stays connected; its
-progress is in `GET /api/jobs/{id}` and streamed on `/ws/jobs/{id}`.
+Creating or cancelling a job takes the editor or owner role on the model, reading it the viewer
+role. The job runs on the executor (backend/jobs/executor.py) whether or not its client stays
+connected; its progress is in `GET /api/jobs/{id}` and streamed on `/ws/jobs/{id}`.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ import zipfile
 from contextlib import asynccontextmanager
 
 from fastapi import APIRouter, FastAPI, HTTPException, Request, status
-from fastapi.responses import Response
+from fastapi.responses import JSONResponse, Response
 from pydantic import ValidationError
 from sqlalchemy import select
 from sqlalchemy.orm import Session
@@ -25,7 +25,7 @@ from backend.api.permissions import authorize
 from backend.artifacts import open_blob
 from backend.crud.revisions import get_revision, head_of
 from backend.jobs.service import JobService
-from backend.jobs.wire import PARAMS, ArtifactPublic, JobCreate, JobPublic
+from backend.jobs.wire import PARAMS, ArtifactPublic, JobCreate, JobEnded, JobPublic
 from backend.models import Artifact, Job, User
 from backend.monitoring import tcp
 from backend.monitoring.hub import RunHub
@@ -50,7 +50,10 @@ def get_jobs(app: FastAPI) -> JobService:
 def _service(app: FastAPI) -> JobService:
     hub = get_hub(app)
     # A simulation job's run that never got its source (the job failed first) goes with the job.
-    return JobService(app.state.db, on_finished=lambda job_id: hub.close_soon(job_run_name(job_id)))
+    return JobService(
+        app.state.db,
+        on_finished=lambda job_id: hub.close_soon(job_run_name(job_id)),
+    )
 
 
 @asynccontextmanager
@@ -210,6 +213,47 @@ def list_jobs(model_id: int, user: Reader, session: SessionDep, settings: Settin
 )
 def get_job(job_id: int, user: Reader, session: SessionDep, settings: SettingsDep) -> JobPublic:
     return job_public(session, readable_job(session, user, job_id, settings.allow_anonymous_read))
+
+
+@router.post(
+    "/jobs/{job_id}/cancel",
+    summary="Cancel a job",
+    response_model=JobPublic,
+    responses={
+        **NOT_FOUND,
+        202: {"model": JobPublic, "description": "It runs; it stops at its next progress report."},
+        403: {"model": Message, "description": "Needs the editor or owner role."},
+        409: {"model": JobEnded, "description": "The job has ended already; `state` says how."},
+        503: {"model": Message, "description": "The job service did not get to it in time."},
+    },
+)
+def cancel_job(
+    job_id: int,
+    request: Request,
+    response: Response,
+    user: CurrentUser,
+    session: SessionDep,
+    settings: SettingsDep,
+):
+    """Cancel a job: a queued one is `cancelled` at once (200); a running one is asked to stop
+    (202, its message says so) and becomes `cancelled` when its worker stops it at its next progress
+    report, or keeps its outcome if it ends first. Watch `/ws/jobs/{id}` for the end."""
+    job = readable_job(session, user, job_id, settings.allow_anonymous_read)
+    authorize(session, user, job.model_id, "write", anonymous_read=settings.allow_anonymous_read)
+    session.commit()  # no transaction of ours stays open while the job service writes the row
+    try:
+        answer = get_jobs(request.app).cancel(job_id, by=user.name)
+    except TimeoutError:
+        raise HTTPException(
+            status.HTTP_503_SERVICE_UNAVAILABLE, "the job service is busy; try again"
+        ) from None
+    session.refresh(job)
+    if answer.outcome == "ended":
+        ended = JobEnded(detail=f"job {job_id} has ended already: {job.state}", state=job.state)
+        return JSONResponse(ended.model_dump(), status_code=status.HTTP_409_CONFLICT)
+    if answer.outcome == "stopping":
+        response.status_code = status.HTTP_202_ACCEPTED
+    return job_public(session, job)
 
 
 def _artifact_bytes(artifact: Artifact, session: Session) -> bytes:
