@@ -6,7 +6,7 @@ import StatePlot, { COLORS } from "./StatePlot.jsx";
 import { activations, defaultPicks } from "./states.js";
 import "./dashboard.css";
 
-/** `robot`: {name, team, states}; `index`: its place in the run's frames; `version` changes with new frames. */
+/** `robot`: {name, team, states}; `index`: its place in the frames; `version`: changes with new frames. */
 export default function RobotPanel({ robot, index, history, version }) {
   const bars = useMemo(() => activations(robot.states), [robot]);
   const [picked, setPicked] = useState(() => defaultPicks(robot.states));

@@ -67,7 +67,7 @@ export default function RunView({ name }) {
         {stream.latency !== null && (
           <div>
             <dt>latency</dt>
-            <dd>{Math.round(stream.latency * 1000)} ms</dd>
+            <dd title="from the simulation step (the source's clock) to this page (this computer's clock)">{Math.round(stream.latency * 1000)} ms</dd>
           </div>
         )}
       </dl>

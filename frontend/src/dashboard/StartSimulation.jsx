@@ -11,7 +11,13 @@ const CONTROLLERS = ["python", "cpp"];
 
 export default function StartSimulation() {
   const [models, setModels] = useState(null);
-  const [form, setForm] = useState({ model: "", scenario: "penalty", controller: "python", seconds: "10", speed: "1" });
+  const [form, setForm] = useState({
+    model: "",
+    scenario: "penalty",
+    controller: "python",
+    seconds: "10",
+    speed: "1",
+  });
   const [error, setError] = useState(null);
   const [busy, setBusy] = useState(false);
 
@@ -42,7 +48,10 @@ export default function StartSimulation() {
       stream: true,
     };
     try {
-      const job = await api(`/models/${form.model}/jobs`, { method: "POST", body: { kind: "simulate", params } });
+      const job = await api(`/models/${form.model}/jobs`, {
+        method: "POST",
+        body: { kind: "simulate", params },
+      });
       go("monitor", job.run || `job-${job.id}`);
     } catch (e) {
       setError(e.message);

@@ -6,7 +6,16 @@ import "uplot/dist/uPlot.min.css";
 import { WINDOW_SECONDS } from "./history.js";
 import "./dashboard.css";
 
-export const COLORS = ["#6a1b9a", "#2f6fde", "#ef6c00", "#2e7d32", "#c62828", "#00838f", "#8d6e63", "#ad1457"];
+export const COLORS = [
+  "#6a1b9a",
+  "#2f6fde",
+  "#ef6c00",
+  "#2e7d32",
+  "#c62828",
+  "#00838f",
+  "#8d6e63",
+  "#ad1457",
+];
 const HEIGHT = 180;
 
 /** The x range: [0, window] until the run is longer than the window, then the last window. */
@@ -21,7 +30,10 @@ function options(series, width) {
   const hasOther = series.some((s) => s.cls !== "activation");
   const axes = [{ label: "simulated time (s)", size: 36 }];
   if (hasActivation) axes.push({ scale: "activation", label: "activation", size: 44 });
-  if (hasOther) axes.push({ scale: "y", side: hasActivation ? 1 : 3, grid: { show: !hasActivation }, size: 50 });
+  if (hasOther) {
+    // beside the activations' 0..1 the other states get their own axis on the right
+    axes.push({ scale: "y", side: hasActivation ? 1 : 3, grid: { show: !hasActivation }, size: 50 });
+  }
   return {
     width,
     height: HEIGHT,

@@ -12,7 +12,7 @@ export function jobOfRun(name) {
   return match ? Number(match[1]) : null;
 }
 
-/** {id, state, progress, message, error} of job `id` (null: not known yet), or {failure} if it cannot be read. */
+/** Job `id` as {id, state, progress, message, error}; null until known, {failure} if unreadable. */
 export function useJob(id) {
   const [job, setJob] = useState(null);
   useEffect(() => {
@@ -38,8 +38,11 @@ export function useJob(id) {
     ws.onmessage = (event) => show(JSON.parse(event.data));
     ws.onclose = (event) => {
       if (stopped || (last && FINISHED.has(last.state))) return;
-      if (event.code >= 4000 && event.code < 5000) show({ id, failure: event.reason || `job ${id} cannot be read` });
-      else poll();
+      if (event.code >= 4000 && event.code < 5000) {
+        show({ id, failure: event.reason || `job ${id} cannot be read` });
+      } else {
+        poll();
+      }
     };
     return () => {
       stopped = true;

@@ -2,7 +2,7 @@
 // backend/monitoring/frames.py): the description, then batches of frames, then the end.
 // Frames go into a StateHistory as they arrive; the page hears of them at most once per
 // animation frame, so that a run faster than the screen does not freeze it.
-import { useCallback, useEffect, useRef, useState } from "react";
+import { useCallback, useEffect, useState } from "react";
 import { socketUrl } from "../api.js";
 import { StateHistory, rowsFor } from "./history.js";
 import { robotStates, robotWidth } from "./states.js";
@@ -31,6 +31,7 @@ export class RunStream {
     this.latency = null; // seconds from the source's step to this page, newest frame
     this.closed = null; // {code, reason, text} when the socket closed other than at the end
     this.pending = 0; // the requested animation frame
+    this.version = 0; // changes told to the page so far
   }
 
   open() {
@@ -40,7 +41,8 @@ export class RunStream {
     ws.onclose = (event) => {
       if (this.ws !== ws) return;
       if (this.status !== "ended") {
-        this.closed = { code: event.code, reason: event.reason, text: closeText(this.name, event.code, event.reason) };
+        const text = closeText(this.name, event.code, event.reason);
+        this.closed = { code: event.code, reason: event.reason, text };
         this.status = "closed";
       }
       this.notify(true);
@@ -125,18 +127,17 @@ export class RunStream {
  */
 export function useRunStream(name) {
   const [attempt, setAttempt] = useState(0);
+  const [stream, setStream] = useState(null);
   const [, setVersion] = useState(0);
-  const ref = useRef(null);
   useEffect(() => {
-    const stream = new RunStream(name, () => {
-      stream.version = (stream.version || 0) + 1;
+    const made = new RunStream(name, () => {
+      made.version += 1;
       setVersion((v) => v + 1);
     });
-    ref.current = stream;
-    stream.open();
-    setVersion((v) => v + 1);
-    return () => stream.close();
+    setStream(made);
+    made.open();
+    return () => made.close();
   }, [name, attempt]);
   const reconnect = useCallback(() => setAttempt((a) => a + 1), []);
-  return [ref.current, reconnect];
+  return [stream, reconnect];
 }
