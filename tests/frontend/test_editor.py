@@ -132,6 +132,11 @@ def test_a_concurrent_save_gives_a_conflict_that_keeps_the_draft_and_it_can_go_o
     expect(page.get_by_test_id("base")).to_contain_text("unsaved changes")
     assert head_document(page, model_id)[0] == their_head  # nothing was stored
 
+    page.get_by_label("Branch name").fill("no spaces")  # refused, by the field's name
+    page.get_by_role("button", name="Save as branch").click()
+    expect(page.get_by_test_id("save-error")).to_contain_text("branch: String should match pattern")
+    expect(conflict).to_be_visible()
+    expect(code_editor(page)).to_contain_text("w_avoid = 0.0; // mine")
     page.get_by_label("Branch name").fill("keeper/mine")
     page.get_by_role("button", name="Save as branch").click()
     expect(conflict).to_have_count(0)
@@ -320,3 +325,29 @@ def test_adding_a_processor_a_state_and_a_parameter_and_deleting_a_node(signed_i
     assert "kicker" not in {p["name"] for p in stored["processors"]}
     assert stored["parameters"]["GAMMA"] == 0.2
     assert stored["parameters"]["KICK_POWER"] == 1.0 and isinstance(stored["parameters"]["KICK_POWER"], float)
+
+
+def leaving_is_held_back(page):
+    """Whether the page asks before it unloads (what a browser does when it closes or reloads)."""
+    return page.evaluate(
+        "() => { const e = new Event('beforeunload', {cancelable: true}); window.dispatchEvent(e);"
+        " return e.defaultPrevented; }"
+    )
+
+
+def test_unsaved_changes_hold_back_leaving_the_page_until_saved(signed_in):
+    page = signed_in
+    open_model(page)
+    assert not leaving_is_held_back(page)
+    drag(page, page.get_by_test_id("processor-home"), 0, 80)
+    expect(page.get_by_test_id("base")).to_contain_text("unsaved changes")
+    assert leaving_is_held_back(page)
+    page.once("dialog", lambda dialog: dialog.dismiss())
+    page.get_by_role("link", name="Models").click()  # a link of the app asks too; no: stay
+    expect(page.get_by_test_id("editor")).to_be_visible()
+    expect(page.get_by_test_id("base")).to_contain_text("unsaved changes")
+    save(page, "moved")
+    expect(page.get_by_role("status")).to_contain_text("saved as revision")
+    assert not leaving_is_held_back(page)
+    page.get_by_role("link", name="Models").click()
+    expect(page.get_by_test_id("models")).to_be_visible()

@@ -2,8 +2,8 @@
 // view knows (measured sizes, selection, a node being dragged), merged into each new drawing.
 import { Background, Controls, MiniMap, ReactFlow } from "@xyflow/react";
 import "@xyflow/react/style.css";
-import { useCallback, useEffect, useMemo, useState } from "react";
-import { connectionEdit, draftToFlow } from "./graph.js";
+import { useCallback, useEffect, useMemo, useRef, useState } from "react";
+import { connectionEdit, draftToFlow, structureKey, withCheck } from "./graph.js";
 import { nodeTypes } from "./nodes.jsx";
 
 const VIEW_KEYS = ["measured", "selected", "dragging", "width", "height"];
@@ -34,7 +34,17 @@ const MINIMAP_COLOURS = {
 };
 
 export default function GraphView({ draft, platform, check, allSensors, onSelect, onEdit, onDelete, onMoved }) {
-  const flow = useMemo(() => draftToFlow(draft, platform, check, { allSensors }), [draft, platform, check, allSensors]);
+  // Typing code changes the draft but not the drawing: the graph is placed again only when the
+  // structure, the layout or the schedule changes, and only decorated when the diagnostics do.
+  const structure = structureKey(draft);
+  const order = JSON.stringify((check?.schedule || []).map((entry) => entry.processor));
+  const latest = useRef(draft);
+  latest.current = draft;
+  const placed = useMemo(
+    () => draftToFlow(latest.current, platform, JSON.parse(order), { allSensors }),
+    [structure, order, platform, allSensors],
+  );
+  const flow = useMemo(() => ({ nodes: withCheck(placed.nodes, check), edges: placed.edges }), [placed, check]);
   const [nodes, setNodes] = useState(flow.nodes);
   const [edges, setEdges] = useState(flow.edges);
   useEffect(() => {

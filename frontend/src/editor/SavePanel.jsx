@@ -46,7 +46,7 @@ export default function SavePanel({ dirty, busy, base, branch, notice, error, co
           </span>
         )}
         {error && (
-          <span className="error" role="alert">
+          <span className="error" role="alert" data-testid="save-error">
             {error}
           </span>
         )}

@@ -43,15 +43,12 @@ function diagnosticCounts(diagnostics) {
 }
 
 /**
- * {nodes, edges} of React Flow for a draft. `check` is the last answer of the checker
- * ({diagnostics, schedule}), `platform` the platform document ({sensors, actuators}).
+ * {nodes, edges} of React Flow for a draft, placed (see layout.js). `platform` is the platform
+ * document ({sensors, actuators}), `schedule` the processors' names in the checker's order.
  */
-export function draftToFlow(draft, platform, check, { allSensors = false } = {}) {
+export function draftToFlow(draft, platform, schedule, { allSensors = false } = {}) {
   const processors = listOf(draft.processors).filter(named);
   const states = collectStates(draft, platform, allSensors);
-  const counts = diagnosticCounts(check?.diagnostics);
-  const schedule = listOf(check?.schedule).map((entry) => entry.processor);
-  const step = new Map(schedule.map((name, i) => [name, i + 1]));
 
   const edges = [];
   const seen = new Set();
@@ -100,13 +97,13 @@ export function draftToFlow(draft, platform, check, { allSensors = false } = {})
     ...processors.map((p) => ({
       id: processorId(p.name),
       type: "processor",
-      data: { name: p.name, kind: p.kind, step: step.get(p.name), ...(counts.get(processorId(p.name)) || {}) },
+      data: { name: p.name, kind: p.kind },
     })),
     ...[...states].map(([name, s]) => ({
       id: stateId(name),
       type: "state",
       deletable: !["sensor", "actuator", "unknown"].includes(s.cls),
-      data: { name, ...s, ...(counts.get(stateId(name)) || {}) },
+      data: { name, ...s },
     })),
   ];
   const positions = placeNodes(
@@ -117,6 +114,26 @@ export function draftToFlow(draft, platform, check, { allSensors = false } = {})
   );
   for (const n of nodes) n.position = positions[n.id] || { x: 0, y: 0 };
   return { nodes, edges };
+}
+
+/** The nodes with what the checker said: errors and warnings per node, each processor's step. */
+export function withCheck(nodes, check) {
+  const counts = diagnosticCounts(check?.diagnostics);
+  const step = new Map(listOf(check?.schedule).map((entry, i) => [entry.processor, i + 1]));
+  return nodes.map((n) => {
+    const c = counts.get(n.id) || { errors: 0, warnings: 0 };
+    const s = n.type === "processor" ? step.get(n.data.name) : undefined;
+    return { ...n, data: { ...n.data, ...c, step: s } };
+  });
+}
+
+/** What the drawing depends on besides code: a key that changes only when the structure does. */
+export function structureKey(draft) {
+  return JSON.stringify([
+    listOf(draft.processors).map((p) => (named(p) ? [p.name, p.kind, p.reads, p.writes] : null)),
+    draft.states,
+    draft.layout,
+  ]);
 }
 
 /** What drawing a connection means: {read: [processor, state]} or {write: [processor, state]}, or null. */

@@ -122,6 +122,7 @@ function besideNeighbours(nodes, edges, known, layered) {
   const at = (ids) => ids.filter((id) => id in placed).map((id) => placed[id]);
   // Actuators stand right of the states beside the rightmost placed processors.
   const right = Math.max(...Object.values(known).map((p) => p.x)) + 165 + 190;
+  const actuators = new Set(nodes.filter((n) => n.cls === "actuator").map((n) => n.id));
   const bottom = () => Math.max(0, ...Object.values(placed).map((p) => p.y)) + 90;
 
   const guess = (n) => {
@@ -133,7 +134,9 @@ function besideNeighbours(nodes, edges, known, layered) {
     }
     if (n.cls === "actuator") {
       const targets = at(into(n.id));
-      return { x: right, y: targets.length ? mean(targets.map((p) => p.y)) : bottom() - 90 };
+      const others = Object.entries(placed).filter(([id]) => actuators.has(id)).map(([, p]) => p.y);
+      const below = others.length ? Math.max(...others) + 40 : mean(Object.values(known).map((p) => p.y));
+      return { x: right, y: targets.length ? mean(targets.map((p) => p.y)) : below };
     }
     const writers = into(n.id).filter((id) => id in placed);
     if (writers.length) {
@@ -151,7 +154,8 @@ function besideNeighbours(nodes, edges, known, layered) {
 
   // Actuators last: they go right of everything, beside the targets bound to them.
   const order = [...free].map((id) => nodes.find((n) => n.id === id));
-  order.sort((a, b) => (a.cls === "actuator") - (b.cls === "actuator"));
+  const lateness = (n) => (n.cls !== "actuator" ? 0 : into(n.id).length ? 1 : 2); // undriven ones below
+  order.sort((a, b) => lateness(a) - lateness(b));
   for (let pass = 0; pass < 3 && free.size; pass++) {
     for (const n of order) {
       if (!free.has(n.id) || (n.cls === "actuator" && pass < 1)) continue;
