@@ -1,7 +1,8 @@
 """Service settings: one immutable object built from the environment (or by tests, directly).
 
-`Settings.from_env()` reads `DD_DATABASE_URL`, `DD_DATA_DIR`, `DD_ALLOW_ANONYMOUS_READ` and the limits;
-everything else takes its value from the defaults below.
+`Settings.from_env()` reads `DD_DATABASE_URL`, `DD_DATA_DIR`, `DD_ALLOW_ANONYMOUS_READ`, the limits
+and the job time limits (`DD_JOB_TIME_LIMIT`, `DD_JOB_TIME_LIMIT_<KIND>`); everything else takes its
+value from the defaults below.
 """
 
 from __future__ import annotations
@@ -9,6 +10,8 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass, field, replace
 from pathlib import Path
+
+from backend.jobs.spec import KINDS
 
 # The repository root: migrations/, examples/ and platforms/ live next to the backend package.
 REPO_ROOT = Path(__file__).resolve().parents[2]
@@ -33,6 +36,30 @@ class Limits:
 
 
 @dataclass(frozen=True)
+class JobLimits:
+    """Wall-clock seconds a job may run (from its start on a worker): `default` for every kind
+    (DD_JOB_TIME_LIMIT), `kinds` per kind (DD_JOB_TIME_LIMIT_BUILD and so on). 0: no limit."""
+
+    default: float = 600.0
+    kinds: dict[str, float] = field(default_factory=dict)
+
+    def of(self, kind: str) -> tuple[float, str]:
+        """The limit of `kind` and the setting it comes from: (600.0, "DD_JOB_TIME_LIMIT")."""
+        if kind in self.kinds:
+            return self.kinds[kind], f"DD_JOB_TIME_LIMIT_{kind.upper()}"
+        return self.default, "DD_JOB_TIME_LIMIT"
+
+    @classmethod
+    def from_env(cls, env) -> JobLimits:
+        kinds = {
+            kind: float(env[f"DD_JOB_TIME_LIMIT_{kind.upper()}"])
+            for kind in KINDS
+            if env.get(f"DD_JOB_TIME_LIMIT_{kind.upper()}")
+        }
+        return cls(default=float(env.get("DD_JOB_TIME_LIMIT") or cls.default), kinds=kinds)
+
+
+@dataclass(frozen=True)
 class Settings:
     data_dir: Path = Path("data")
     database_url: str | None = None
@@ -47,6 +74,7 @@ class Settings:
     # The built browser IDE (`npm run build` in frontend/), served at /; DD_FRONTEND_DIR elsewhere.
     frontend_dir: Path = REPO_ROOT / "frontend" / "dist"
     limits: Limits = field(default_factory=Limits)
+    job_limits: JobLimits = field(default_factory=JobLimits)
 
     @classmethod
     def from_env(cls, **overrides) -> Settings:
@@ -62,6 +90,7 @@ class Settings:
             allow_anonymous_read=_env_flag("DD_ALLOW_ANONYMOUS_READ"),
             cookie_secure=_env_flag("DD_COOKIE_SECURE"),
             limits=limits,
+            job_limits=JobLimits.from_env(env),
         )
         if env.get("DD_FRONTEND_DIR"):
             settings = replace(settings, frontend_dir=Path(env["DD_FRONTEND_DIR"]))

@@ -8,7 +8,8 @@ calls `progress(fraction, message)`, the executor carries it back to this proces
 `on_progress(job_id, fraction, message)` it was built with (from another thread).
 
 Stopping is cooperative: `cancel(job_id)` raises a flag the worker sees, and the job's next
-progress() call raises JobCancelled inside the job, so the job function unwinds through its own `finally` blocks (temporary files, monitoring streams).
+progress() call raises JobCancelled inside the job (or JobFailed once it is over its time limit),
+so the job function unwinds through its own `finally` blocks (temporary files, monitoring streams).
 Local workers read the flag from shared memory, Dask workers from a distributed Event.
 """
 
@@ -26,6 +27,7 @@ from concurrent.futures import Future, ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 
 from backend.jobs.kinds import run_job
+from backend.jobs.limits import over_limit
 from backend.jobs.spec import JobCancelled, JobOutcome, JobSpec
 
 logger = logging.getLogger(__name__)
@@ -63,16 +65,19 @@ class Executor(ABC):
 
 class _Reporter:
     """The progress(fraction, message) a job function gets. It stops the job (raises inside it)
-    once the job is cancelled, then forwards the first and last report and
+    once the job is cancelled or over its time limit, then forwards the first and last report and
     at most one every PROGRESS_INTERVAL_S in between."""
 
     def __init__(self, spec: JobSpec, send: Callable[[float, str], None], cancelled: Callable[[], bool]):
         self.spec, self.send, self.cancelled, self.last = spec, send, cancelled, 0.0
+        self.deadline = time.monotonic() + spec.time_limit if spec.time_limit else None
 
     def __call__(self, fraction: float, message: str) -> None:
         if self.cancelled():
             raise JobCancelled()
         now = time.monotonic()
+        if self.deadline is not None and now > self.deadline:
+            raise over_limit(self.spec)
         if fraction <= 0.0 or fraction >= 1.0 or now - self.last >= PROGRESS_INTERVAL_S:
             self.last = now
             self.send(max(0.0, min(1.0, float(fraction))), str(message))

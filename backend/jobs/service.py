@@ -28,9 +28,11 @@ from sqlalchemy import select, update
 from sqlalchemy.orm import Session
 
 from backend.artifacts import store_blob
+from backend.core.config import JobLimits
 from backend.core.db import Database
 from backend.jobs.events import JobEvents
 from backend.jobs.executor import Executor, OnProgress, make_executor
+from backend.jobs.limits import time_limit
 from backend.jobs.spec import RESTARTED, JobCancelled, JobFailed, JobOutcome, JobSpec
 from backend.models import Job, Revision, User, utcnow
 
@@ -84,9 +86,11 @@ class JobService:
         db: Database,
         executor_factory: Callable[[OnProgress], Executor] = make_executor,
         on_finished: Callable[[int], None] | None = None,
+        limits: JobLimits | None = None,
     ):
         self.db = db
         self.on_finished = on_finished  # called (from the writer thread) with each finished job's id
+        self.limits = limits or JobLimits()
         self.events = JobEvents()
         self._writes: queue.Queue = queue.Queue()
         self._submitted: set[int] = set()
@@ -154,6 +158,7 @@ class JobService:
         )
         session.add(job)
         session.commit()
+        limit, limit_source = time_limit(kind, params, self.limits)
         spec = JobSpec(
             job_id=job.id,
             kind=kind,
@@ -163,6 +168,8 @@ class JobService:
             other_document=other.document if other else None,
             other_revision_hash=other.content_hash if other else None,
             monitor=monitor(job.id) if monitor else None,
+            time_limit=limit,
+            time_limit_source=limit_source,
         )
         self._submitted.add(job.id)
         try:

@@ -31,6 +31,9 @@ class JobSpec:
     other_revision_hash: str | None = None
     # simulate: where to push the monitoring stream ({"url": ws://.../ws/ingest/NAME, "key": ...})
     monitor: dict[str, str] | None = None
+    # wall-clock seconds from the start in the worker, and what they are made of (backend/jobs/limits.py)
+    time_limit: float | None = None
+    time_limit_source: str = ""
 
 
 @dataclass(frozen=True)

@@ -1,5 +1,6 @@
 """Jobs through a real server: lifecycle with artifacts, progress on /ws/jobs, roles, parameters,
-a restart failing what a previous server left behind, a stop failing what is still running."""
+a restart failing what a previous server left behind, a stop failing what is still running, time
+limits."""
 
 from __future__ import annotations
 
@@ -8,14 +9,18 @@ import io
 import json
 import time
 import zipfile
+from dataclasses import replace
 
 import pytest
 import yaml
 from websockets.exceptions import ConnectionClosed
 from websockets.sync.client import connect
 
+from backend.app import create_app
+from backend.core.config import JobLimits, Settings
 from backend.crud import models as crud_models
 from backend.crud import users
+from backend.jobs.limits import time_limit
 from backend.jobs.service import STOPPED
 from backend.jobs.spec import RESTARTED
 from backend.models import Job
@@ -23,7 +28,7 @@ from codegen.synthetic import synthetic_model
 from tests.backend.conftest import examples_dir
 from tests.backend.live_server import LiveServer, token_for, wait_for
 
-ORDER = {"queued": 0, "running": 1, "succeeded": 2, "failed": 2}
+ORDER = {"queued": 0, "running": 1, "succeeded": 2, "failed": 2, "cancelled": 2}
 
 
 def goalkeeper() -> dict:
@@ -298,3 +303,40 @@ def test_a_simulation_that_cannot_reach_its_monitoring_stream_fails_saying_so(se
     assert done["error"].startswith("cannot stream the run to ws://127.0.0.1:9/ws/ingest/job-")
     with server.client(owner.headers["authorization"].split()[1]) as client:
         assert client.get("/api/runs").json() == []  # the run that never got its source is gone
+
+
+def test_time_limits_come_from_the_settings_and_a_paced_run_adds_its_wall_time(monkeypatch):
+    monkeypatch.setenv("DD_JOB_TIME_LIMIT", "120")
+    monkeypatch.setenv("DD_JOB_TIME_LIMIT_BUILD", "30")
+    limits = Settings.from_env().job_limits
+    assert limits == JobLimits(default=120.0, kinds={"build": 30.0})
+    assert time_limit("check", {}, limits) == (120.0, "DD_JOB_TIME_LIMIT")
+    assert time_limit("build", {}, limits) == (30.0, "DD_JOB_TIME_LIMIT_BUILD")
+    assert time_limit("simulate", {"speed": 0.0, "seconds": 60}, limits) == (120.0, "DD_JOB_TIME_LIMIT")
+    assert time_limit("simulate", {"speed": 2.0, "seconds": 60}, limits) == (
+        150.0,
+        "DD_JOB_TIME_LIMIT 120 s + the run's 60 s at speed 2",
+    )
+    # Without `seconds` the scenario's own length counts (penalty: 160 s).
+    assert time_limit("simulate", {"speed": 1.0, "scenario": "penalty", "seconds": None}, limits)[0] == 280.0
+    assert time_limit("check", {}, JobLimits(default=0)) == (None, "")
+    assert Settings().job_limits == JobLimits(default=600.0)
+
+
+def test_a_job_over_its_time_limit_is_stopped_and_fails_naming_the_limit(settings, db):
+    app = create_app(replace(settings, job_limits=JobLimits(kinds={"simulate": 0.2})), database=db)
+    token = token_for(db, "olga")
+    with LiveServer(app) as server, server.client(token) as owner:
+        model = create_model(owner, goalkeeper())
+        # The whole penalty suite (2,836 cycles), as fast as it goes: far more than 0.2 s.
+        params = {"scenario": "penalty", "seed": 1, "stream": False}
+        job = owner.post(
+            f"/api/models/{model['id']}/jobs", json={"kind": "simulate", "params": params}
+        ).json()
+        done = finished(owner, job["id"])
+        assert done["state"] == "failed", done
+        assert done["error"] == "stopped after 0.2 s (DD_JOB_TIME_LIMIT_SIMULATE)"
+        assert done["progress"] < 1.0 and done["result"] is None and done["artifacts"] == []
+        # Other kinds keep the default limit.
+        check = owner.post(f"/api/models/{model['id']}/jobs", json={"kind": "check"}).json()
+        assert finished(owner, check["id"])["state"] == "succeeded"

@@ -53,6 +53,7 @@ def _service(app: FastAPI) -> JobService:
     return JobService(
         app.state.db,
         on_finished=lambda job_id: hub.close_soon(job_run_name(job_id)),
+        limits=app.state.settings.job_limits,
     )
 
 
