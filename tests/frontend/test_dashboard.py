@@ -160,6 +160,22 @@ def test_a_job_that_fails_shows_why(signed_in):
     expect(page.get_by_test_id("job-error")).to_contain_text("processor goal_line, line 1:13: E100")
 
 
+def test_a_running_simulation_is_cancelled_from_its_run_view(signed_in):
+    page = signed_in
+    page.goto("/#/monitor")
+    page.get_by_label("Model").select_option(label="goalkeeper")
+    page.get_by_label("Seconds").fill("120")
+    page.get_by_label("Speed").fill("1")
+    page.get_by_role("button", name="Start simulation").click()
+    expect(page.get_by_test_id("run-status")).to_have_text("live", timeout=TIMEOUT_MS)
+    expect(page.get_by_test_id("run-frames")).not_to_have_text("0")
+    page.get_by_role("button", name="Cancel job").click()
+    expect(page.get_by_test_id("job-state")).to_have_text("cancelled", timeout=TIMEOUT_MS)
+    expect(page.get_by_test_id("job-error")).to_have_text("cancelled by ada")
+    expect(page.get_by_test_id("run-status")).to_have_text("ended")  # the job closed its stream
+    expect(page.get_by_role("button", name="Cancel job")).to_have_count(0)
+
+
 def test_bad_parameters_are_refused_naming_the_field(signed_in):
     page = signed_in
     page.goto("/#/monitor")

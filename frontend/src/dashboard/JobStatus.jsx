@@ -1,5 +1,12 @@
-// A simulation job's state, progress and, if it failed, why.
+// A simulation job's state, progress and, if it failed or was cancelled, why; a running or
+// queued job can be cancelled from here (POST /api/jobs/{id}/cancel).
+import { useState } from "react";
+import { api } from "../api.js";
+import { FINISHED } from "./job.js";
+
 export default function JobStatus({ id, job }) {
+  const [cancelError, setCancelError] = useState(null);
+  const [cancelling, setCancelling] = useState(false);
   if (!job) return <p className="muted" data-testid="job-status">Job {id}: reading its state…</p>;
   if (job.failure) {
     return (
@@ -8,7 +15,18 @@ export default function JobStatus({ id, job }) {
       </p>
     );
   }
+  const cancel = async () => {
+    setCancelling(true);
+    setCancelError(null);
+    try {
+      await api(`/jobs/${id}/cancel`, { method: "POST" });
+    } catch (e) {
+      setCancelError(e.message); // e.g. it ended meanwhile (409)
+      setCancelling(false);
+    }
+  };
   const percent = Math.round((job.progress || 0) * 100);
+  const finished = FINISHED.has(job.state);
   return (
     <div className="dd-job" data-testid="job-status" data-state={job.state}>
       <span>
@@ -17,9 +35,19 @@ export default function JobStatus({ id, job }) {
       <progress max="100" value={percent} aria-label={`job ${id} progress`} />
       <span className="muted">{percent}%</span>
       {job.message && <span className="muted">{job.message}</span>}
-      {job.state === "failed" && (
+      {!finished && (
+        <button type="button" onClick={cancel} disabled={cancelling}>
+          Cancel job
+        </button>
+      )}
+      {(job.state === "failed" || job.state === "cancelled") && (
         <p className="error" role="alert" data-testid="job-error">
-          {job.error || "the job failed"}
+          {job.error || `the job ${job.state === "failed" ? "failed" : "was cancelled"}`}
+        </p>
+      )}
+      {cancelError && !finished && (
+        <p className="error" role="alert">
+          The job cannot be cancelled: {cancelError}
         </p>
       )}
     </div>

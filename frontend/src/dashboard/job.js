@@ -3,7 +3,7 @@
 import { useEffect, useState } from "react";
 import { api, socketUrl } from "../api.js";
 
-export const FINISHED = new Set(["succeeded", "failed"]);
+export const FINISHED = new Set(["succeeded", "failed", "cancelled"]); // backend/jobs/service.py TERMINAL
 const POLL_MS = 1000;
 
 /** The job a run belongs to: `job-12` is the run of simulation job 12 (backend/api/routes/jobs.py). */
