@@ -351,3 +351,45 @@ def test_unsaved_changes_hold_back_leaving_the_page_until_saved(signed_in):
     assert not leaving_is_held_back(page)
     page.get_by_role("link", name="Models").click()
     expect(page.get_by_test_id("models")).to_be_visible()
+
+
+def replace_code_line(page, text, new):
+    """Replace the code line showing `text` with `new`, in one edit (one message to the checker)."""
+    code_editor(page).get_by_text(text).click()
+    page.keyboard.press("End")
+    page.keyboard.press("Shift+Home")
+    page.keyboard.insert_text(new)
+
+
+def test_an_answer_overtaken_by_a_newer_edit_is_ignored(signed_in):
+    page = signed_in
+    held, sockets = [], []
+
+    def live(ws):
+        sockets.append(ws)
+        server = ws.connect_to_server()
+
+        def to_page(message):
+            if '"E100"' in message and not held:
+                held.append(message)  # the answer to the broken code arrives late ...
+            else:
+                ws.send(message)
+
+        server.on_message(to_page)
+
+    page.route_web_socket(re.compile(r"/ws/models/\d+/live$"), live)
+    open_model(page)
+    status = page.get_by_test_id("check-status")
+    page.get_by_test_id("processor-avoid_obstacle").click()
+    replace_code_line(page, "u_avoid = 0.0;", "u_avoid = 0.0 +;")
+    expect(status).to_contain_text("checking…")
+    replace_code_line(page, "u_avoid = 0.0 +;", "u_avoid = 0.0; // fixed")
+    expect(status).not_to_contain_text("checking…")
+    expect(page.get_by_test_id("check-verdict")).to_have_text("ok")
+    assert len(held) == 1
+    assert status.get_attribute("data-overtaken") == "0"
+    sockets[-1].send(held[0])  # ... after the answer to the fix, which the page shows already
+    expect(status).to_have_attribute("data-overtaken", "1")
+    expect(page.get_by_test_id("check-verdict")).to_have_text("ok")
+    expect(page.get_by_test_id("diagnostic").filter(has_text="E100")).to_have_count(0)
+    expect(page.get_by_test_id("processor-avoid_obstacle")).to_have_attribute("data-errors", "0")

@@ -63,6 +63,8 @@ export default function Editor({ modelId }) {
   const [check, setCheck] = useState(null);
   const [connection, setConnection] = useState({ state: "connecting", detail: null });
   const [liveError, setLiveError] = useState(null);
+  const [sent, setSent] = useState(0); // the seq of the last message to the checker
+  const [overtaken, setOvertaken] = useState(0); // answers left unused: a newer message was sent
   const [selection, setSelection] = useState(null);
   const [codeKey, setCodeKey] = useState(0);
   const [allSensors, setAllSensors] = useState(false);
@@ -112,11 +114,14 @@ export default function Editor({ modelId }) {
           setCheck(answer);
           setLiveError(null);
         } else {
+          setCheck((c) => (c ? { ...c, seq: answer.seq } : c));
           const where = (answer.loc || []).join(".");
           setLiveError(`the service refused the draft${where ? ` at ${where}` : ""}: ${answer.error}`);
         }
       },
       onStatus: setConnection,
+      onSent: setSent,
+      onOvertaken: () => setOvertaken((n) => n + 1),
     });
     live.current = client;
     return () => {
@@ -241,7 +246,13 @@ export default function Editor({ modelId }) {
           <input type="checkbox" checked={allSensors} onChange={(e) => setAllSensors(e.target.checked)} /> all sensors
         </label>
       </header>
-      <StatusLine check={check} connection={connection} error={liveError || (loadError && `${loadError}`)} />
+      <StatusLine
+        check={check}
+        connection={connection}
+        sent={sent}
+        overtaken={overtaken}
+        error={liveError || loadError}
+      />
       <div className="dd-editor-body">
         <GraphView
           draft={draft}

@@ -11,13 +11,16 @@ export class LiveCheck {
   /**
    * `draft()` gives the present draft; `onAnswer(answer)` gets each current check answer (or
    * error frame); `onStatus({state, detail})` hears "connecting", "live", "reconnecting",
-   * "refused" (the server said no: close code 4000 + HTTP status) and "closed".
+   * "refused" (the server said no: close code 4000 + HTTP status) and "closed"; `onSent(seq)`
+   * hears of each message sent.
    */
-  constructor(modelId, { draft, onAnswer, onStatus }) {
+  constructor(modelId, { draft, onAnswer, onStatus, onSent = () => {}, onOvertaken = () => {} }) {
     this.url = socketUrl(`/ws/models/${modelId}/live`);
     this.draft = draft;
     this.onAnswer = onAnswer;
     this.onStatus = onStatus;
+    this.onSent = onSent; // (seq) of each message that went out
+    this.onOvertaken = onOvertaken; // (answer) to a message that a newer one overtook
     this.seq = 0;
     this.attempt = 0;
     this.pending = null;
@@ -44,7 +47,8 @@ export class LiveCheck {
       } catch {
         return;
       }
-      if (answer.seq === this.seq) this.onAnswer(answer); // an older answer was overtaken
+      if (answer.seq === this.seq) this.onAnswer(answer);
+      else this.onOvertaken(answer); // a newer message is on its way: its answer counts
     };
     socket.onclose = (event) => {
       if (this.socket !== socket || this.stopped) return;
@@ -64,6 +68,7 @@ export class LiveCheck {
     this.seq += 1;
     if (this.socket && this.socket.readyState === WebSocket.OPEN) {
       this.socket.send(JSON.stringify({ ...message, seq: this.seq }));
+      this.onSent(this.seq);
     } // else: the draft goes whole once the connection is back
   }
 
