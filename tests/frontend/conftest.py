@@ -14,6 +14,7 @@ from pathlib import Path
 
 import pytest
 from argon2 import profiles
+from playwright.sync_api import expect
 
 from backend.app import create_app
 from backend.core import security
@@ -30,6 +31,7 @@ USER, PASSWORD = "ada", "correct horse battery"
 TIMEOUT_MS = 15_000  # for each wait of a test on the page (the machines are shared)
 
 security.use_parameters(profiles.CHEAPEST)
+expect.set_options(timeout=TIMEOUT_MS)
 
 
 @pytest.fixture(scope="session")
