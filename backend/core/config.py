@@ -1,8 +1,9 @@
 """Service settings: one immutable object built from the environment (or by tests, directly).
 
-`Settings.from_env()` reads `DD_DATABASE_URL`, `DD_DATA_DIR`, `DD_ALLOW_ANONYMOUS_READ`, the limits
-and the job time limits (`DD_JOB_TIME_LIMIT`, `DD_JOB_TIME_LIMIT_<KIND>`); everything else takes its
-value from the defaults below.
+`Settings.from_env()` reads `DD_DATABASE_URL`, `DD_DATA_DIR`, `DD_ALLOW_ANONYMOUS_READ`, the limits,
+the job time limits (`DD_JOB_TIME_LIMIT`, `DD_JOB_TIME_LIMIT_<KIND>`) and the sign-in throttle
+(`DD_LOGIN_MAX_FAILURES`, `DD_LOGIN_MAX_FAILURES_PER_ADDRESS`, `DD_LOGIN_WINDOW`); everything else
+takes its value from the defaults below.
 """
 
 from __future__ import annotations
@@ -60,6 +61,29 @@ class JobLimits:
 
 
 @dataclass(frozen=True)
+class LoginLimits:
+    """Failed sign-ins allowed within `window_s` seconds per user name (DD_LOGIN_MAX_FAILURES,
+    DD_LOGIN_WINDOW) and per client address (DD_LOGIN_MAX_FAILURES_PER_ADDRESS) before
+    `POST /api/auth/login` answers 429 (0: no such limit); at most `max_keys` names and addresses
+    are tracked."""
+
+    max_failures: int = 5
+    max_failures_per_address: int = 50
+    window_s: float = 300.0
+    max_keys: int = 10_000
+
+    @classmethod
+    def from_env(cls, env) -> LoginLimits:
+        return cls(
+            max_failures=int(env.get("DD_LOGIN_MAX_FAILURES") or cls.max_failures),
+            max_failures_per_address=int(
+                env.get("DD_LOGIN_MAX_FAILURES_PER_ADDRESS") or cls.max_failures_per_address
+            ),
+            window_s=float(env.get("DD_LOGIN_WINDOW") or cls.window_s),
+        )
+
+
+@dataclass(frozen=True)
 class Settings:
     data_dir: Path = Path("data")
     database_url: str | None = None
@@ -75,6 +99,7 @@ class Settings:
     frontend_dir: Path = REPO_ROOT / "frontend" / "dist"
     limits: Limits = field(default_factory=Limits)
     job_limits: JobLimits = field(default_factory=JobLimits)
+    login: LoginLimits = field(default_factory=LoginLimits)
 
     @classmethod
     def from_env(cls, **overrides) -> Settings:
@@ -91,6 +116,7 @@ class Settings:
             cookie_secure=_env_flag("DD_COOKIE_SECURE"),
             limits=limits,
             job_limits=JobLimits.from_env(env),
+            login=LoginLimits.from_env(env),
         )
         if env.get("DD_FRONTEND_DIR"):
             settings = replace(settings, frontend_dir=Path(env["DD_FRONTEND_DIR"]))
