@@ -2,14 +2,14 @@
 // live validation of every change, and saving as a new revision. The draft lives here and only
 // here changes; nothing but "Load head" (after asking) ever replaces it.
 import { useCallback, useEffect, useMemo, useRef, useState } from "react";
-import { api } from "../api.js";
 import { DiagnosticList, ScheduleList, StatusLine } from "./CheckPanel.jsx";
 import * as edits from "./edits.js";
 import GraphView from "./GraphView.jsx";
 import { getModelJson } from "./json.js";
-import { LiveCheck } from "./live.js";
+import { useLiveCheck } from "./live.js";
 import ProcessorPanel from "./ProcessorPanel.jsx";
 import SavePanel from "./SavePanel.jsx";
+import { useSaving } from "./saving.js";
 import StatePanel from "./StatePanel.jsx";
 import StructurePanel from "./StructurePanel.jsx";
 import "./editor.css";
@@ -57,26 +57,22 @@ export default function Editor({ modelId }) {
   const [loadError, setLoadError] = useState(null);
   const [draft, setDraft] = useState(null);
   const draftRef = useRef(null);
-  const [savedText, setSavedText] = useState(null);
-  const [base, setBase] = useState(null);
-  const [branch, setBranch] = useState(null);
-  const [check, setCheck] = useState(null);
-  const [connection, setConnection] = useState({ state: "connecting", detail: null });
-  const [liveError, setLiveError] = useState(null);
-  const [sent, setSent] = useState(0); // the seq of the last message to the checker
-  const [overtaken, setOvertaken] = useState(0); // answers left unused: a newer message was sent
   const [selection, setSelection] = useState(null);
-  const [codeKey, setCodeKey] = useState(0);
+  const [codeKey, setCodeKey] = useState(0); // a new one re-creates the code editor: the draft was replaced
   const [allSensors, setAllSensors] = useState(false);
-  const [saving, setSaving] = useState({ busy: false, notice: null, error: null, conflict: null });
-  const live = useRef(null);
 
   const replaceDraft = useCallback((document) => {
     draftRef.current = document;
     setDraft(document);
-    setSavedText(JSON.stringify(document));
     setCodeKey((k) => k + 1);
   }, []);
+  const saving = useSaving(modelId, draftRef, replaceDraft);
+  const { loaded: savedAs } = saving;
+  const { client: live, check, setCheck, connection, error: liveError, sent, overtaken } = useLiveCheck(
+    modelId,
+    model !== null,
+    draftRef,
+  );
 
   useEffect(() => {
     let cancelled = false;
@@ -90,11 +86,11 @@ export default function Editor({ modelId }) {
           if (!cancelled) setLoadError(`the platform: ${e.message}`);
         }
         if (cancelled) return;
-        setModel(detail);
         setPlatform(found);
-        setBase(detail.revision.id);
         setCheck(detail.check);
         replaceDraft(detail.document);
+        savedAs(detail.revision.id, detail.document);
+        setModel(detail);
       } catch (e) {
         if (!cancelled) setLoadError(e.message);
       }
@@ -102,33 +98,7 @@ export default function Editor({ modelId }) {
     return () => {
       cancelled = true;
     };
-  }, [modelId, replaceDraft]);
-
-  const loaded = model !== null;
-  useEffect(() => {
-    if (!loaded) return undefined;
-    const client = new LiveCheck(modelId, {
-      draft: () => draftRef.current,
-      onAnswer: (answer) => {
-        if (answer.type === "check") {
-          setCheck(answer);
-          setLiveError(null);
-        } else {
-          setCheck((c) => (c ? { ...c, seq: answer.seq } : c));
-          const where = (answer.loc || []).join(".");
-          setLiveError(`the service refused the draft${where ? ` at ${where}` : ""}: ${answer.error}`);
-        }
-      },
-      onStatus: setConnection,
-      onSent: setSent,
-      onOvertaken: () => setOvertaken((n) => n + 1),
-    });
-    live.current = client;
-    return () => {
-      client.close();
-      live.current = null;
-    };
-  }, [loaded, modelId]);
+  }, [modelId, replaceDraft, savedAs, setCheck]);
 
   /** A structural change: the whole draft goes to the checker. */
   const change = useCallback((edit) => {
@@ -172,46 +142,8 @@ export default function Editor({ modelId }) {
   );
 
   const draftText = useMemo(() => (draft ? JSON.stringify(draft) : null), [draft]);
-  const dirty = draftText !== null && draftText !== savedText;
+  const dirty = draftText !== null && draftText !== saving.savedText;
   useLeaveWarning(dirty);
-
-  const save = async (message, newBranch) => {
-    const document = draftRef.current;
-    const text = JSON.stringify(document);
-    const onBranch = newBranch || branch;
-    setSaving((s) => ({ ...s, busy: true, notice: null, error: null }));
-    try {
-      const body = { base, document, message, ...(onBranch ? { branch: onBranch } : {}) };
-      const revision = await api(`/models/${modelId}/revisions`, { method: "POST", body });
-      setBase(revision.id);
-      setSavedText(text);
-      if (onBranch) setBranch(onBranch);
-      setSaving({ busy: false, notice: `saved as revision ${revision.id}`, error: null, conflict: null });
-      return true;
-    } catch (e) {
-      if (e.status === 409 && e.body?.head) {
-        setSaving({ busy: false, notice: null, error: null, conflict: { branch: e.body.branch, head: e.body.head } });
-      } else {
-        setSaving((s) => ({ ...s, busy: false, error: `not saved: ${e.message}` }));
-      }
-      return false;
-    }
-  };
-
-  const loadHead = async () => {
-    const { head, branch: headBranch } = saving.conflict;
-    setSaving((s) => ({ ...s, busy: true, error: null }));
-    try {
-      const revision = await getModelJson(`/models/${modelId}/revisions/${head.id}`);
-      replaceDraft(revision.document);
-      setBase(revision.id);
-      setBranch(headBranch === model.default_branch ? null : headBranch);
-      setSaving({ busy: false, notice: `loaded revision ${revision.id}`, error: null, conflict: null });
-      live.current?.sendDocument();
-    } catch (e) {
-      setSaving((s) => ({ ...s, busy: false, error: `not loaded: ${e.message}` }));
-    }
-  };
 
   if (!model) {
     return loadError ? (
@@ -233,14 +165,14 @@ export default function Editor({ modelId }) {
         <h2>{model.name}</h2>
         <SavePanel
           dirty={dirty}
-          busy={saving.busy}
-          base={base}
-          branch={branch}
-          notice={saving.notice}
-          error={saving.error}
-          conflict={saving.conflict}
-          onSave={save}
-          onLoadHead={loadHead}
+          busy={saving.status.busy}
+          base={saving.base}
+          branch={saving.branch}
+          notice={saving.status.notice}
+          error={saving.status.error}
+          conflict={saving.status.conflict}
+          onSave={saving.save}
+          onLoadHead={async () => (await saving.loadHead(model.default_branch)) && live.current?.sendDocument()}
         />
         <label className="dd-toggle">
           <input type="checkbox" checked={allSensors} onChange={(e) => setAllSensors(e.target.checked)} /> all sensors

@@ -2,6 +2,7 @@
 // draft after a structural change, one processor's code while typing (debounced), each with a
 // `seq`; only the answer to the latest message counts. A dropped connection is opened again and
 // gets the whole draft first, since the server's draft of a new connection is the head revision.
+import { useEffect, useRef, useState } from "react";
 import { socketUrl } from "../api.js";
 
 const DEBOUNCE_MS = 150;
@@ -98,4 +99,44 @@ export class LiveCheck {
     if (this.socket) this.socket.close();
     this.socket = null;
   }
+}
+
+/**
+ * The live check of a model's draft while `enabled`: {client (a ref to the LiveCheck), check
+ * (the last current answer), setCheck, connection, error (of a refused message), sent, overtaken}.
+ */
+export function useLiveCheck(modelId, enabled, draftRef) {
+  const client = useRef(null);
+  const [check, setCheck] = useState(null);
+  const [connection, setConnection] = useState({ state: "connecting", detail: null });
+  const [error, setError] = useState(null);
+  const [sent, setSent] = useState(0); // the seq of the last message to the checker
+  const [overtaken, setOvertaken] = useState(0); // answers left unused: a newer message was sent
+
+  useEffect(() => {
+    if (!enabled) return undefined;
+    const live = new LiveCheck(modelId, {
+      draft: () => draftRef.current,
+      onAnswer: (answer) => {
+        if (answer.type === "check") {
+          setCheck(answer);
+          setError(null);
+        } else {
+          setCheck((c) => (c ? { ...c, seq: answer.seq } : c));
+          const where = (answer.loc || []).join(".");
+          setError(`the service refused the draft${where ? ` at ${where}` : ""}: ${answer.error}`);
+        }
+      },
+      onStatus: setConnection,
+      onSent: setSent,
+      onOvertaken: () => setOvertaken((n) => n + 1),
+    });
+    client.current = live;
+    return () => {
+      live.close();
+      client.current = null;
+    };
+  }, [enabled, modelId, draftRef]);
+
+  return { client, check, setCheck, connection, error, sent, overtaken };
 }
