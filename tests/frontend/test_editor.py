@@ -393,3 +393,20 @@ def test_an_answer_overtaken_by_a_newer_edit_is_ignored(signed_in):
     expect(page.get_by_test_id("check-verdict")).to_have_text("ok")
     expect(page.get_by_test_id("diagnostic").filter(has_text="E100")).to_have_count(0)
     expect(page.get_by_test_id("processor-avoid_obstacle")).to_have_attribute("data-errors", "0")
+
+
+def test_an_edge_selected_and_deleted_with_the_keyboard_removes_the_read(signed_in):
+    page = signed_in
+    model_id = open_model(page)
+    edge = page.get_by_role("group", name="keep_goal reads theta")
+    edge.focus()
+    page.keyboard.press("Enter")  # selects the focused edge
+    page.keyboard.press("Delete")
+    expect(edge).to_have_count(0)
+    # keep_goal's code still uses theta, which it no longer reads: the checker says so at once.
+    expect(page.get_by_test_id("processor-keep_goal")).to_have_class(re.compile("has-errors"))
+    expect(page.get_by_test_id("diagnostic").filter(has_text="theta").first).to_contain_text("keep_goal")
+    save(page, "keep_goal without theta")
+    expect(page.get_by_role("status")).to_contain_text("saved as revision")
+    _, stored = head_document(page, model_id)
+    assert next(p for p in stored["processors"] if p["name"] == "keep_goal")["reads"] == ["phi", "dy"]

@@ -65,6 +65,7 @@ export function draftToFlow(draft, platform, schedule, { allSensors = false } = 
         source: stateId(name),
         target: processorId(p.name),
         label: mates.test(entry) ? "mates" : undefined,
+        ariaLabel: `${p.name} reads ${entry}`,
         className: mates.test(entry) ? "edge-read edge-mates" : "edge-read",
         data: { kind: "read", processor: p.name, entry: String(entry) },
       });
@@ -75,6 +76,7 @@ export function draftToFlow(draft, platform, schedule, { allSensors = false } = 
         source: processorId(p.name),
         target: stateId(String(entry)),
         className: "edge-write",
+        ariaLabel: `${p.name} writes ${entry}`,
         data: { kind: "write", processor: p.name, entry: String(entry) },
       });
     }
