@@ -211,6 +211,29 @@ def test_dragging_a_node_and_saving_stores_a_layout_only_change(signed_in):
     assert abs(x - 340) <= 2 and y > 230, stored["layout"]["goalie"]
     diff = page.request.get(f"/api/models/{model_id}/diff?base={base}&head={head}").json()
     assert diff["layout_only"], diff
+    # Nothing else moved: the other processors stay where they were, the states where they were drawn.
+    assert {k: v for k, v in stored["layout"].items() if k in document["layout"] and k != "goalie"} == {
+        k: v for k, v in document["layout"].items() if k != "goalie"
+    }
+    assert "f_keep" in stored["layout"]
+
+
+def test_a_drawing_without_a_layout_stays_as_it_is_when_one_node_is_dragged(signed_in):
+    page = signed_in
+    model_id = open_model(page, "field_player")
+    _, document = head_document(page, model_id)
+    assert not document.get("layout")
+    node = page.get_by_test_id(f"processor-{document['processors'][0]['name']}")
+    other = page.get_by_test_id(f"processor-{document['processors'][-1]['name']}")
+    before = other.bounding_box()
+    drag(page, node, 0, 60)
+    expect(page.get_by_test_id("base")).to_contain_text("unsaved changes")
+    after = other.bounding_box()
+    assert abs(after["x"] - before["x"]) < 2 and abs(after["y"] - before["y"]) < 2, (before, after)
+    save(page, "placed by hand")
+    expect(page.get_by_role("status")).to_contain_text("saved as revision")
+    _, stored = head_document(page, model_id)
+    assert {p["name"] for p in document["processors"]} <= set(stored["layout"])
 
 
 def connect(page, source, target):

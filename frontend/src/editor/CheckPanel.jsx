@@ -85,9 +85,13 @@ export function ScheduleList({ schedule, onPick }) {
     <ol className="dd-schedule" data-testid="schedule">
       {schedule.map((entry) => (
         <li key={entry.processor}>
-          <button type="button" className="link" onClick={() => onPick({ type: "processor", name: entry.processor })}>
-            {entry.processor}
-          </button>{" "}
+          {entry.kind === "superposition" ? (
+            entry.processor
+          ) : (
+            <button type="button" className="link" onClick={() => onPick({ type: "processor", name: entry.processor })}>
+              {entry.processor}
+            </button>
+          )}{" "}
           <span className="muted">
             {entry.kind}
             {entry.level ? `, level ${entry.level}` : ""}

@@ -62,8 +62,17 @@ export default function GraphView({ draft, platform, check, allSensors, onSelect
     const edit = connectionEdit(connection, classes);
     if (edit) onEdit(edit);
   }, [classes, onEdit]);
+  // The first drag keeps the whole drawing: every node without a stored place gets the one it is
+  // shown at, so that placing one node by hand does not move the others (layout.js would place
+  // them around it anew).
+  const shown = useRef(nodes);
+  shown.current = nodes;
   const onNodeDragStop = useCallback((_event, _node, dragged) => {
-    onMoved(Object.fromEntries(dragged.map((n) => [n.data.name, [n.position.x, n.position.y]])));
+    const stored = latest.current.layout || {};
+    const positions = {};
+    for (const n of shown.current) if (!(n.data.name in stored)) positions[n.data.name] = [n.position.x, n.position.y];
+    for (const n of dragged) positions[n.data.name] = [n.position.x, n.position.y];
+    onMoved(positions);
   }, [onMoved]);
 
   return (
