@@ -39,6 +39,12 @@ def test_the_goalkeeper_shows_its_processors_states_and_schedule(signed_in):
     expect(graph.get_by_test_id("processor-goalie")).to_contain_text("higher activation")
     expect(page.get_by_test_id("check-verdict")).to_have_text("ok")
     expect(page.get_by_test_id("schedule").locator("li")).to_have_count(12)
+    expect(graph.get_by_test_id("state-laser")).to_have_count(0)  # sensors nothing reads are left out ...
+    page.get_by_label("all sensors").check()
+    expect(graph.get_by_test_id("state-laser")).to_be_visible()  # ... unless asked for
+    page.get_by_test_id("schedule").get_by_role("button", name="goalie").click()
+    expect(page.get_by_test_id("processor-panel")).to_contain_text("higher activation")
+    expect(graph.get_by_test_id("processor-goalie")).to_have_class(re.compile("current"))
 
 
 def code_editor(page):

@@ -191,6 +191,7 @@ export default function Editor({ modelId }) {
           platform={platform}
           check={check}
           allSensors={allSensors}
+          selection={selection}
           onSelect={setSelection}
           onEdit={onEdit}
           onDelete={onDelete}

@@ -3,7 +3,7 @@
 import { Background, Controls, MiniMap, ReactFlow } from "@xyflow/react";
 import "@xyflow/react/style.css";
 import { useCallback, useEffect, useMemo, useRef, useState } from "react";
-import { connectionEdit, draftToFlow, structureKey, withCheck } from "./graph.js";
+import { connectionEdit, draftToFlow, processorId, stateId, structureKey, withCheck } from "./graph.js";
 import { nodeTypes } from "./nodes.jsx";
 
 const VIEW_KEYS = ["measured", "selected", "dragging", "width", "height"];
@@ -33,7 +33,7 @@ const MINIMAP_COLOURS = {
   actuator: "var(--actuator)",
 };
 
-export default function GraphView({ draft, platform, check, allSensors, onSelect, onEdit, onDelete, onMoved }) {
+export default function GraphView({ draft, platform, check, allSensors, selection, onSelect, onEdit, onDelete, onMoved }) {
   // Typing code changes the draft but not the drawing: the graph is placed again only when the
   // structure, the layout or the schedule changes, and only decorated when the diagnostics do.
   const structure = structureKey(draft);
@@ -44,7 +44,11 @@ export default function GraphView({ draft, platform, check, allSensors, onSelect
     () => draftToFlow(latest.current, platform, JSON.parse(order), { allSensors }),
     [structure, order, platform, allSensors],
   );
-  const flow = useMemo(() => ({ nodes: withCheck(placed.nodes, check), edges: placed.edges }), [placed, check]);
+  const current = selection ? (selection.type === "processor" ? processorId : stateId)(selection.name) : null;
+  const flow = useMemo(
+    () => ({ nodes: withCheck(placed.nodes, check, current), edges: placed.edges }),
+    [placed, check, current],
+  );
   const [nodes, setNodes] = useState(flow.nodes);
   const [edges, setEdges] = useState(flow.edges);
   useEffect(() => {

@@ -118,14 +118,15 @@ export function draftToFlow(draft, platform, schedule, { allSensors = false } = 
   return { nodes, edges };
 }
 
-/** The nodes with what the checker said: errors and warnings per node, each processor's step. */
-export function withCheck(nodes, check) {
+/** The nodes with what the checker said (errors and warnings per node, each processor's step),
+ * and which one the side panel shows (`current`, a node id). */
+export function withCheck(nodes, check, current = null) {
   const counts = diagnosticCounts(check?.diagnostics);
   const step = new Map(listOf(check?.schedule).map((entry, i) => [entry.processor, i + 1]));
   return nodes.map((n) => {
     const c = counts.get(n.id) || { errors: 0, warnings: 0 };
     const s = n.type === "processor" ? step.get(n.data.name) : undefined;
-    return { ...n, data: { ...n.data, ...c, step: s } };
+    return { ...n, data: { ...n.data, ...c, step: s, current: n.id === current } };
   });
 }
 

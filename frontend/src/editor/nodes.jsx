@@ -14,6 +14,7 @@ function ProcessorNode({ data, selected }) {
   if (data.errors) classes.push("has-errors");
   else if (data.warnings) classes.push("has-warnings");
   if (selected) classes.push("selected");
+  if (data.current) classes.push("current");
   return (
     <div
       className={classes.join(" ")}
@@ -37,6 +38,7 @@ function StateNode({ data, selected }) {
   const classes = ["dd-node", "dd-state", `class-${data.cls}`];
   if (data.errors) classes.push("has-errors");
   if (selected) classes.push("selected");
+  if (data.current) classes.push("current");
   return (
     <div
       className={classes.join(" ")}
