@@ -82,6 +82,10 @@ def _free_port() -> int:
 def test_serve_migrates_seeds_and_says_how_to_create_the_first_user(empty_database_url, tmp_path):
     port = _free_port()
     env = _env(empty_database_url, tmp_path)
+    built = tmp_path / "frontend"  # a built browser IDE, wherever DD_FRONTEND_DIR says
+    built.mkdir()
+    (built / "index.html").write_text("<!doctype html><title>the IDE</title>")
+    env["DD_FRONTEND_DIR"] = str(built)
     process = subprocess.Popen(
         [sys.executable, "-m", "backend", "serve", "--port", str(port), "--allow-anonymous-read"],
         env=env,
@@ -106,7 +110,7 @@ def test_serve_migrates_seeds_and_says_how_to_create_the_first_user(empty_databa
         assert {m["name"] for m in listed.json()} == expected
         platforms = {p["name"] for p in httpx.get(f"{base}/api/platforms").json()}
         assert "gmd-robot" in platforms
-        assert httpx.get(f"{base}/", follow_redirects=False).headers["location"] == "/docs"
+        assert "<title>the IDE</title>" in httpx.get(f"{base}/").text
     finally:
         process.terminate()
         output, _ = process.communicate(timeout=20)

@@ -203,7 +203,7 @@ async def ingest(websocket: WebSocket, name: str) -> None:
 @router.websocket("/ws/jobs/{job_id}")
 async def watch_job(websocket: WebSocket, job_id: int) -> None:
     """The job's state now, then each change (`{id, state, progress, message, error}`) until it
-    has succeeded or failed; then the server closes."""
+    has succeeded, failed or been cancelled; then the server closes."""
     settings = websocket.app.state.settings
     events = get_jobs(websocket.app).events
     watch = None
