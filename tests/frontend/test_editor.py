@@ -73,9 +73,17 @@ def test_an_error_typed_into_a_processor_is_listed_marked_and_gone_once_fixed(si
     expect(page.get_by_test_id("check-verdict")).to_have_text("1 error")
     expect(panel.locator(".cm-lintRange-error")).to_have_count(1)
     expect(page.get_by_test_id("check-status")).to_contain_text(re.compile(r"checked in [\d.]+ ms"))
+    # Picking the diagnostic from another processor's panel goes back to its place in the code.
+    page.get_by_test_id("processor-goalie").click()
+    expect(panel).to_contain_text("goalie")
+    diagnostic.click()
+    expect(panel).to_contain_text("avoid_obstacle")
+    expect(panel.locator(".cm-editor.cm-focused .cm-activeLine")).to_have_text("u_avoid = 0.0 +;")
+    page.keyboard.press("End")
     for _ in " +;":
         page.keyboard.press("Backspace")
     page.keyboard.type(";")
+    expect(code.locator(".cm-line").first).to_have_text("u_avoid = 0.0;")
     expect(page.get_by_test_id("diagnostic").filter(has_text="E100")).to_have_count(0)
     expect(node).to_have_attribute("data-errors", "0")
     expect(page.get_by_test_id("check-verdict")).to_have_text("ok")

@@ -65,7 +65,7 @@ export function DiagnosticList({ diagnostics, onPick }) {
             className={`severity-${d.severity}`}
             data-testid="diagnostic"
             data-code={d.code}
-            onClick={() => (d.processor ? onPick({ type: "processor", name: d.processor }) : d.state ? onPick({ type: "state", name: d.state }) : null)}
+            onClick={() => onPick(d)}
           >
             <td>{d.severity}</td>
             <td>{d.code}</td>

@@ -18,7 +18,7 @@ function marks(diagnostics, doc) {
     });
 }
 
-export default function CodePanel({ name, code, diagnostics, onChange }) {
+export default function CodePanel({ name, code, diagnostics, reveal, onChange }) {
   const host = useRef(null);
   const view = useRef(null);
   const changed = useRef(onChange);
@@ -50,6 +50,17 @@ export default function CodePanel({ name, code, diagnostics, onChange }) {
     const editor = view.current;
     if (editor) editor.dispatch(setDiagnostics(editor.state, marks(diagnostics, editor.state.doc)));
   }, [diagnostics]);
+
+  // A diagnostic picked from the list: the cursor goes to its place.
+  useEffect(() => {
+    const editor = view.current;
+    if (!editor || !reveal || reveal.processor !== name) return;
+    const doc = editor.state.doc;
+    const line = doc.line(Math.min(Math.max(reveal.line, 1), doc.lines));
+    const at = Math.min(line.from + Math.max((reveal.column || 1) - 1, 0), line.to);
+    editor.dispatch({ selection: { anchor: at }, scrollIntoView: true });
+    editor.focus();
+  }, [reveal, name]);
 
   return <div className="dd-code" ref={host} data-testid="code-editor" />;
 }

@@ -60,6 +60,7 @@ export default function Editor({ modelId }) {
   const [selection, setSelection] = useState(null);
   const [codeKey, setCodeKey] = useState(0); // a new one re-creates the code editor: the draft was replaced
   const [allSensors, setAllSensors] = useState(false);
+  const [reveal, setReveal] = useState(null); // a diagnostic whose place the code editor shows
 
   const replaceDraft = useCallback((document) => {
     draftRef.current = document;
@@ -204,6 +205,7 @@ export default function Editor({ modelId }) {
               processor={processor}
               codeKey={codeKey}
               diagnostics={diagnostics}
+              reveal={reveal}
               onCode={(code) => onCode(processor.name, code)}
               onField={(field, value) => change((d) => edits.setProcessorField(d, processor.name, field, value))}
               onRemoveLink={(kind, entry) =>
@@ -233,7 +235,14 @@ export default function Editor({ modelId }) {
           {!processor && !state && <p className="muted">Select a processor to edit its code, or a state.</p>}
           <section className="dd-panel">
             <h3>Diagnostics</h3>
-            <DiagnosticList diagnostics={diagnostics} onPick={setSelection} />
+            <DiagnosticList
+              diagnostics={diagnostics}
+              onPick={(d) => {
+                if (d.processor) setSelection({ type: "processor", name: d.processor });
+                else if (d.state) setSelection({ type: "state", name: d.state });
+                setReveal(d.processor && d.line ? { ...d } : null); // a new object: shown again on a second click
+              }}
+            />
           </section>
           <section className="dd-panel">
             <h3>Schedule</h3>

@@ -42,7 +42,7 @@ function Links({ title, entries, onRemove }) {
   );
 }
 
-export default function ProcessorPanel({ processor, codeKey, diagnostics, onCode, onField, onRemoveLink, onDelete }) {
+export default function ProcessorPanel({ processor, codeKey, diagnostics, reveal, onCode, onField, onRemoveLink, onDelete }) {
   const reads = Array.isArray(processor.reads) ? processor.reads : [];
   const writes = Array.isArray(processor.writes) ? processor.writes : [];
   const mine = diagnostics.filter((d) => d.processor === processor.name);
@@ -82,6 +82,7 @@ export default function ProcessorPanel({ processor, codeKey, diagnostics, onCode
         name={processor.name}
         code={typeof processor.code === "string" ? processor.code : ""}
         diagnostics={mine}
+        reveal={reveal}
         onChange={onCode}
       />
       <button type="button" className="dd-danger" onClick={onDelete}>
