@@ -447,3 +447,27 @@ def test_an_edge_selected_and_deleted_with_the_keyboard_removes_the_read(signed_
     expect(page.get_by_role("status")).to_contain_text("saved as revision")
     _, stored = head_document(page, model_id)
     assert next(p for p in stored["processors"] if p["name"] == "keep_goal")["reads"] == ["phi", "dy"]
+
+
+def test_a_broken_document_opens_with_its_diagnostics(signed_in):
+    page = signed_in
+    broken = {
+        "dd": 1,
+        "name": "broken",
+        "platform": "gmd-robot",
+        "parameters": [1, 2],
+        "states": "none",
+        "processors": [{"name": "p", "kind": "weird", "reads": ["nosuch", "ir"], "code": 5}, 7],
+        "layout": "here",
+    }
+    response = page.request.post("/api/models", data={"document": broken})
+    assert response.status == 201, response.text()
+    page.goto(f"/#/models/{response.json()['id']}")
+    expect(page.get_by_test_id("live-status")).to_have_text("live")
+    expect(page.get_by_test_id("processor-p")).to_be_visible()
+    expect(page.get_by_test_id("state-nosuch")).to_have_class(re.compile("class-unknown"))
+    expect(page.get_by_test_id("state-ir")).to_have_class(re.compile("class-sensor"))
+    expect(page.get_by_test_id("check-verdict")).to_have_text(re.compile(r"^\d+ errors?"))
+    expect(page.get_by_test_id("diagnostic").first).to_be_visible()
+    drag(page, page.get_by_test_id("processor-p"), 40, 40)
+    expect(page.get_by_test_id("base")).to_contain_text("unsaved changes")

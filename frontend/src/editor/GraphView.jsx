@@ -3,6 +3,7 @@
 import { Background, Controls, MiniMap, ReactFlow } from "@xyflow/react";
 import "@xyflow/react/style.css";
 import { useCallback, useEffect, useMemo, useRef, useState } from "react";
+import { layoutOf } from "./edits.js";
 import { connectionEdit, draftToFlow, processorId, stateId, structureKey, withCheck } from "./graph.js";
 import { nodeTypes } from "./nodes.jsx";
 
@@ -72,7 +73,7 @@ export default function GraphView({ draft, platform, check, allSensors, selectio
   const shown = useRef(nodes);
   shown.current = nodes;
   const onNodeDragStop = useCallback((_event, _node, dragged) => {
-    const stored = latest.current.layout || {};
+    const stored = layoutOf(latest.current);
     const positions = {};
     for (const n of shown.current) if (!(n.data.name in stored)) positions[n.data.name] = [n.position.x, n.position.y];
     for (const n of dragged) positions[n.data.name] = [n.position.x, n.position.y];

@@ -1,6 +1,6 @@
 // Growing the hypergraph: a new processor (name, kind), a new state (name, class), the parameters.
 import { useState } from "react";
-import { PROCESSOR_KINDS, STATE_CLASSES, takenNames } from "./edits.js";
+import { PROCESSOR_KINDS, STATE_CLASSES, isMapping, takenNames } from "./edits.js";
 import { parseScalar, scalarText } from "./json.js";
 
 const IDENTIFIER = /^[A-Za-z_][A-Za-z0-9_]*$/;
@@ -127,7 +127,7 @@ function Parameters({ draft, onSet, onRemove }) {
   const [name, setName] = useState("");
   const [value, setValue] = useState("");
   const [problem, setProblem] = useState(null);
-  const parameters = Object.entries(draft.parameters && typeof draft.parameters === "object" ? draft.parameters : {});
+  const parameters = Object.entries(isMapping(draft.parameters) ? draft.parameters : {});
   const add = (event) => {
     event.preventDefault();
     const parsed = parseScalar(value);

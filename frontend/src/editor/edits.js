@@ -12,6 +12,9 @@ export const STATE_CLASSES = ["sensor_var", "activation", "target"];
 const processorsOf = (draft) => (Array.isArray(draft.processors) ? draft.processors : []);
 const statesOf = (draft) => (Array.isArray(draft.states) ? draft.states : []);
 const listOf = (value) => (Array.isArray(value) ? value : []);
+export const isMapping = (value) => value !== null && typeof value === "object" && !Array.isArray(value);
+/** The draft's editor positions, `{}` where a broken document has something else there. */
+export const layoutOf = (draft) => (isMapping(draft.layout) ? draft.layout : {});
 
 /** The processor called `name`, or undefined. */
 export function findProcessor(draft, name) {
@@ -61,7 +64,7 @@ export function removeWrite(draft, name, state) {
 }
 
 function withoutLayout(draft, name) {
-  if (!draft.layout || !(name in draft.layout)) return draft;
+  if (!(name in layoutOf(draft))) return draft;
   const { [name]: _gone, ...layout } = draft.layout;
   return { ...draft, layout };
 }
@@ -106,20 +109,20 @@ export function addState(draft, name, stateClass, actuator, position) {
 export function setPositions(draft, positions) {
   const entries = Object.entries(positions);
   if (!entries.length) return draft;
-  const layout = { ...(draft.layout || {}) };
+  const layout = { ...layoutOf(draft) };
   for (const [name, [x, y]] of entries) layout[name] = [Math.round(x), Math.round(y)];
   return { ...draft, layout };
 }
 
 /** Set parameter `name` to `value`; with `previous` given and different, the parameter is renamed in place. */
 export function setParameter(draft, name, value, previous = name) {
-  const entries = Object.entries(draft.parameters || {}).map(([k, v]) => (k === previous ? [name, value] : [k, v]));
+  const entries = Object.entries(isMapping(draft.parameters) ? draft.parameters : {}).map(([k, v]) => (k === previous ? [name, value] : [k, v]));
   if (!entries.some(([k]) => k === name)) entries.push([name, value]);
   return { ...draft, parameters: Object.fromEntries(entries) };
 }
 
 export function removeParameter(draft, name) {
-  const { [name]: _gone, ...parameters } = draft.parameters || {};
+  const { [name]: _gone, ...parameters } = isMapping(draft.parameters) ? draft.parameters : {};
   return { ...draft, parameters };
 }
 
@@ -128,7 +131,7 @@ export function takenNames(draft) {
   return new Set([
     ...processorsOf(draft).map((p) => p && p.name),
     ...statesOf(draft).map((s) => s && s.name),
-    ...Object.keys(draft.parameters || {}),
+    ...Object.keys(isMapping(draft.parameters) ? draft.parameters : {}),
   ]);
 }
 

@@ -2,6 +2,7 @@
 // platform's sensors and actuators), edges state -> processor for reads, processor -> state for
 // writes, target -> actuator for the generated superposition; and a drawn connection as an edit.
 import { MarkerType } from "@xyflow/react";
+import { layoutOf } from "./edits.js";
 import { placeNodes } from "./layout.js";
 
 export const processorId = (name) => `p:${name}`;
@@ -111,7 +112,7 @@ export function draftToFlow(draft, platform, schedule, { allSensors = false } = 
   const positions = placeNodes(
     nodes.map((n) => ({ id: n.id, type: n.type, name: n.data.name, kind: n.data.kind, cls: n.data.cls })),
     edges,
-    draft.layout,
+    layoutOf(draft),
     schedule,
   );
   for (const n of nodes) n.position = positions[n.id] || { x: 0, y: 0 };
