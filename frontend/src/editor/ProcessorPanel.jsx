@@ -75,6 +75,7 @@ export default function ProcessorPanel({ processor, codeKey, diagnostics, reveal
           />
         )}
       </div>
+      {typeof processor.doc === "string" && processor.doc && <p className="dd-doc muted">{processor.doc}</p>}
       <Links title="reads" entries={reads} onRemove={(entry) => onRemoveLink("read", entry)} />
       <Links title="writes" entries={writes} onRemove={(entry) => onRemoveLink("write", entry)} />
       <CodePanel
