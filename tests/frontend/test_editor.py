@@ -8,7 +8,8 @@ import re
 
 from playwright.sync_api import expect
 
-from tests.frontend.conftest import TIMEOUT_MS
+from backend.crud import users
+from tests.frontend.conftest import PASSWORD, TIMEOUT_MS
 
 expect.set_options(timeout=TIMEOUT_MS)  # the machines are shared (conftest.py)
 
@@ -471,3 +472,25 @@ def test_a_broken_document_opens_with_its_diagnostics(signed_in):
     expect(page.get_by_test_id("diagnostic").first).to_be_visible()
     drag(page, page.get_by_test_id("processor-p"), 40, 40)
     expect(page.get_by_test_id("base")).to_contain_text("unsaved changes")
+
+
+def test_a_refused_save_shows_why_and_keeps_the_draft(signed_in, service):
+    page = signed_in
+    model_id = open_model(page)
+    with service.db.session(write=True) as session:
+        users.create_user(session, "vic", PASSWORD)
+    member = page.request.put(f"/api/models/{model_id}/members/vic", data={"role": "viewer"})
+    assert member.ok, member.text()
+    login = page.request.post("/api/auth/login", data={"username": "vic", "password": PASSWORD})
+    assert login.ok, login.text()
+    page.reload()
+    expect(page.get_by_test_id("user")).to_have_text("vic")
+    expect(page.get_by_test_id("live-status")).to_have_text("live")  # a viewer may check drafts
+    before, _ = head_document(page, model_id)
+    page.get_by_test_id("processor-avoid_obstacle").click()
+    type_at_end_of(page, "w_avoid = 0.0;", " // a viewer's idea")
+    save(page, "not allowed")
+    expect(page.get_by_test_id("save-error")).to_contain_text("not saved: your role (viewer) may not write")
+    expect(code_editor(page)).to_contain_text("// a viewer's idea")
+    expect(page.get_by_test_id("base")).to_contain_text("unsaved changes")
+    assert head_document(page, model_id)[0] == before
