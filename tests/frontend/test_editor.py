@@ -15,7 +15,7 @@ expect.set_options(timeout=TIMEOUT_MS)  # the machines are shared (conftest.py)
 
 
 def open_model(page, name="goalkeeper"):
-    """Open a model from the list; answers its id once the live check says the draft is ok."""
+    """Open a model from the list; answers its id once the live validation is connected."""
     page.get_by_test_id("models").get_by_role("link", name=name).click()
     expect(page).to_have_url(re.compile(r"#/models/\d+$"))
     expect(page.get_by_test_id("live-status")).to_have_text("live")
@@ -123,7 +123,7 @@ def test_saving_stores_a_revision_with_the_draft_and_keeps_the_types_of_numbers(
     assert revision["parent"] == before
     # 2.0 in the YAML is a float parameter; a browser round trip must not make it the int 2.
     assert isinstance(document["parameters"]["H"], float)
-    assert isinstance(document["states"][12]["init"], float)  # a_keep, init: 1.0
+    assert isinstance(next(s for s in document["states"] if s["name"] == "a_keep")["init"], float)  # 1.0
 
 
 def test_a_concurrent_save_gives_a_conflict_that_keeps_the_draft_and_it_can_go_on_a_branch(signed_in):
