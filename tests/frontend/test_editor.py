@@ -9,9 +9,7 @@ import re
 from playwright.sync_api import expect
 
 from backend.crud import users
-from tests.frontend.conftest import PASSWORD, TIMEOUT_MS
-
-expect.set_options(timeout=TIMEOUT_MS)  # the machines are shared (conftest.py)
+from tests.frontend.conftest import PASSWORD
 
 
 def open_model(page, name="goalkeeper"):
