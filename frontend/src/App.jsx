@@ -3,8 +3,11 @@ import { useCallback, useEffect, useState } from "react";
 import { api } from "./api.js";
 import Dashboard from "./dashboard/Dashboard.jsx";
 import Editor from "./editor/Editor.jsx";
+import Jobs from "./jobs/Jobs.jsx";
 import Login from "./pages/Login.jsx";
+import ModelTabs from "./pages/ModelTabs.jsx";
 import Models from "./pages/Models.jsx";
+import Review from "./review/Review.jsx";
 import { href, useRoute } from "./router.js";
 
 export default function App() {
@@ -51,7 +54,7 @@ export default function App() {
       </header>
       <main>
         {page === "models" && rest[0] ? (
-          <Editor key={rest[0]} modelId={Number(rest[0])} user={user} />
+          <ModelPage modelId={Number(rest[0])} tab={rest[1] || "edit"} rest={rest.slice(2)} user={user} />
         ) : page === "monitor" ? (
           <Dashboard run={rest[0] || null} />
         ) : (
@@ -59,5 +62,21 @@ export default function App() {
         )}
       </main>
     </div>
+  );
+}
+
+/** A model's pages: the editor (#/models/ID), its review (#/models/ID/review/...), its jobs. */
+function ModelPage({ modelId, tab, rest, user }) {
+  return (
+    <>
+      <ModelTabs modelId={modelId} tab={tab} />
+      {tab === "review" ? (
+        <Review key={modelId} modelId={modelId} route={rest} user={user} />
+      ) : tab === "jobs" ? (
+        <Jobs key={modelId} modelId={modelId} route={rest} user={user} />
+      ) : (
+        <Editor key={modelId} modelId={modelId} user={user} />
+      )}
+    </>
   );
 }
