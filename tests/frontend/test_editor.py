@@ -389,6 +389,22 @@ def test_unsaved_changes_hold_back_leaving_the_page_until_saved(signed_in):
     expect(page.get_by_test_id("models")).to_be_visible()
 
 
+def test_the_back_button_asks_too_and_stays_when_refused(signed_in):
+    page = signed_in
+    open_model(page)
+    drag(page, page.get_by_test_id("processor-home"), 0, 80)
+    expect(page.get_by_test_id("base")).to_contain_text("unsaved changes")
+    asked = []
+    page.once("dialog", lambda dialog: (asked.append(dialog.message), dialog.dismiss()))
+    page.go_back()
+    expect(page.get_by_test_id("base")).to_contain_text("unsaved changes")  # the draft is still there
+    assert asked == ["Leave the editor? Your unsaved changes are lost."]
+    expect(page).to_have_url(re.compile(r"#/models/\d+$"))
+    page.once("dialog", lambda dialog: dialog.accept())
+    page.go_back()
+    expect(page.get_by_test_id("models")).to_be_visible()
+
+
 def replace_code_line(page, text, new):
     """Replace the code line showing `text` with `new`, in one edit (one message to the checker)."""
     code_editor(page).get_by_text(text).click()

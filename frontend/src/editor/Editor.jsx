@@ -11,6 +11,7 @@ import ProcessorPanel from "./ProcessorPanel.jsx";
 import SavePanel from "./SavePanel.jsx";
 import { useSaving } from "./saving.js";
 import StatePanel from "./StatePanel.jsx";
+import { guardLeaving } from "../router.js";
 import StructurePanel from "./StructurePanel.jsx";
 import "./editor.css";
 
@@ -29,7 +30,8 @@ function stateInfo(draft, platform, name) {
   return { cls: "unknown" };
 }
 
-/** Leaving with unsaved changes asks first: closing or reloading the page, or a link of the app. */
+/** Leaving with unsaved changes asks first: closing or reloading the page, or another route of
+ * the app (a link, the Back button). */
 function useLeaveWarning(dirty) {
   useEffect(() => {
     if (!dirty) return undefined;
@@ -37,16 +39,11 @@ function useLeaveWarning(dirty) {
       event.preventDefault();
       event.returnValue = "";
     };
-    const click = (event) => {
-      const link = event.target.closest?.("a[href]");
-      if (!link || link.target === "_blank") return;
-      if (!window.confirm("Leave the editor? Your unsaved changes are lost.")) event.preventDefault();
-    };
     window.addEventListener("beforeunload", unload);
-    document.addEventListener("click", click, true);
+    const lift = guardLeaving(() => window.confirm("Leave the editor? Your unsaved changes are lost."));
     return () => {
       window.removeEventListener("beforeunload", unload);
-      document.removeEventListener("click", click, true);
+      lift();
     };
   }, [dirty]);
 }
