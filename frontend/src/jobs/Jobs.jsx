@@ -1,4 +1,16 @@
-// Placeholder until the jobs page lands (see frontend/README.md).
-export default function Jobs({ modelId }) {
-  return <div className="page muted">The jobs of model {modelId} are not built yet.</div>;
+// A model's jobs (#/models/ID/jobs): start one, the list of them; #/models/ID/jobs/JOB is one job.
+import JobList from "./JobList.jsx";
+import JobPage from "./JobPage.jsx";
+import StartJob from "./StartJob.jsx";
+import "./jobs.css";
+
+export default function Jobs({ modelId, route }) {
+  const jobId = route?.[0] ? Number(route[0]) : null;
+  if (jobId !== null) return <JobPage key={jobId} modelId={modelId} jobId={jobId} />;
+  return (
+    <div className="page dd-jobs">
+      <StartJob modelId={modelId} />
+      <JobList modelId={modelId} />
+    </div>
+  );
 }

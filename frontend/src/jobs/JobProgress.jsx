@@ -1,0 +1,25 @@
+// A job's state, progress bar and message, as the list and the job's page show them.
+import { FINISHED } from "../dashboard/job.js";
+import { percent } from "./format.js";
+
+export default function JobProgress({ job }) {
+  const value = job.state === "succeeded" ? 100 : percent(job.progress);
+  return (
+    <span className="dd-job-progress">
+      <span className={`dd-state state-${job.state}`} data-testid="job-state">
+        {job.state}
+      </span>
+      {!FINISHED.has(job.state) && (
+        <>
+          <progress max="100" value={value} aria-label={`job ${job.id} progress`} />
+          <span className="muted">{value}%</span>
+        </>
+      )}
+      {job.message && !FINISHED.has(job.state) && (
+        <span className="muted" data-testid="job-message">
+          {job.message}
+        </span>
+      )}
+    </span>
+  );
+}
