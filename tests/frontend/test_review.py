@@ -130,6 +130,19 @@ def test_the_history_lists_the_revisions_and_the_diff_shows_exactly_what_changed
     expect(page.get_by_test_id("parameter-H").locator("td").nth(2)).to_have_text("2.5")
 
 
+def test_a_revision_saved_meanwhile_shows_on_refresh(signed_in):
+    page = signed_in
+    mid, _seeded, changed = changed_goalkeeper(page)
+    review(page, mid)
+    expect(page.get_by_test_id("compare-head")).to_contain_text(f"revision {changed}")
+    _, document = head_document(page, mid)
+    moved = save(page, mid, changed, move_nodes(document), "tidy the graph")
+    page.get_by_role("button", name="Refresh").click()
+    expect(page.get_by_test_id(f"revision-{moved}")).to_contain_text("tidy the graph")
+    expect(page.get_by_test_id("compare-head")).to_contain_text(f"revision {moved}")
+    expect(page.get_by_test_id("diff-summary")).to_have_attribute("data-layout-only", "true")
+
+
 def test_a_comment_on_a_processor_and_one_on_a_code_line_show_where_they_belong(signed_in):
     page = signed_in
     mid, _seeded, changed = changed_goalkeeper(page)

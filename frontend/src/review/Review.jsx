@@ -12,13 +12,18 @@ import { diffItems, placeComments } from "./items.js";
 import Verdict from "./Verdict.jsx";
 import "./review.css";
 
-function useModel(modelId) {
+/** The model (its head, your role), read again whenever `reloadKey` changes. */
+function useModel(modelId, reloadKey) {
   const [model, setModel] = useState({ value: null, error: null });
   useEffect(() => {
+    let cancelled = false;
     api(`/models/${modelId}`)
-      .then((value) => setModel({ value, error: null }))
-      .catch((e) => setModel({ value: null, error: e.message }));
-  }, [modelId]);
+      .then((value) => !cancelled && setModel({ value, error: null }))
+      .catch((e) => !cancelled && setModel((m) => ({ value: m.value, error: e.message })));
+    return () => {
+      cancelled = true;
+    };
+  }, [modelId, reloadKey]);
   return model;
 }
 
@@ -45,14 +50,17 @@ function Missing({ modelId, missing }) {
 }
 
 export default function Review({ modelId, route, user }) {
-  const model = useModel(modelId);
-  const [branch, setBranch] = useState("");
-  const history = useHistory(modelId, branch);
   const routeKey = route.join("/");
+  // Others save meanwhile: the head and the history are read again on every move and on Refresh.
+  const [refreshed, setRefreshed] = useState(0);
+  const reloadKey = `${routeKey}#${refreshed}`;
+  const model = useModel(modelId, reloadKey);
+  const [branch, setBranch] = useState("");
+  const history = useHistory(modelId, branch, reloadKey);
   const picked = useMemo(() => parseRoute(routeKey.split("/")), [routeKey]);
   const compared = useComparison(modelId, picked, model.value?.head ?? null);
   const headId = compared.head?.id ?? null;
-  const review = useRevisionReview(modelId, headId, history.reload);
+  const review = useRevisionReview(modelId, headId, history.reload, reloadKey);
   const items = useMemo(
     () => (compared.diff ? diffItems(compared.diff, compared.base.document, compared.head.document) : null),
     [compared],
@@ -62,7 +70,7 @@ export default function Review({ modelId, route, user }) {
     [items, review.comments.list],
   );
 
-  if (model.error) {
+  if (model.error && !model.value) {
     return (
       <div className="page error" role="alert">
         Model {modelId}: {model.error}
@@ -81,7 +89,17 @@ export default function Review({ modelId, route, user }) {
 
   return (
     <div className="rv-page page" data-testid="review-page">
-      <h2>Review of {model.value.name}</h2>
+      <div className="rv-row">
+        <h2>Review of {model.value.name}</h2>
+        <button type="button" onClick={() => setRefreshed((n) => n + 1)}>
+          Refresh
+        </button>
+      </div>
+      {model.error && (
+        <p className="error" role="alert">
+          The model cannot be read again: {model.error}
+        </p>
+      )}
       <History
         modelId={modelId}
         history={history}

@@ -18,7 +18,8 @@ export function parseRoute(route) {
   return parts.length === 2 ? { base: a, head: b } : { base: null, head: parts.length ? a : null };
 }
 
-export function useHistory(modelId, branch) {
+/** The revisions (newest first, on one branch or all) and the branches, read again on `reloadKey`. */
+export function useHistory(modelId, branch, reloadKey) {
   const [state, setState] = useState({ revisions: [], branches: [], error: null, more: false, loaded: false });
   const [limit, setLimit] = useState(PAGE);
   const [tick, setTick] = useState(0);
@@ -35,7 +36,7 @@ export function useHistory(modelId, branch) {
     return () => {
       cancelled = true;
     };
-  }, [modelId, branch, limit, tick]);
+  }, [modelId, branch, limit, tick, reloadKey]);
   const reload = useCallback(() => setTick((t) => t + 1), []);
   const loadMore = useCallback(() => setLimit((l) => Math.min(l + PAGE, 1000)), []);
   return { ...state, reload, loadMore };
@@ -83,26 +84,25 @@ export function useComparison(modelId, picked, defaultHead) {
 
 /** The comments and the verdict of one revision, and the two ways to add to them. Each answers
  * null once stored, else the service's reason. */
-export function useRevisionReview(modelId, revisionId, onChanged) {
-  const [comments, setComments] = useState({ list: [], error: null });
-  const [status, setStatus] = useState({ value: null, error: null });
+export function useRevisionReview(modelId, revisionId, onChanged, reloadKey) {
+  // Each answer is kept with the revision it is of: a late answer for the one shown before is not shown.
+  const [comments, setComments] = useState({ revision: null, list: [], error: null });
+  const [status, setStatus] = useState({ revision: null, value: null, error: null });
   const base = `/models/${modelId}/revisions/${revisionId}`;
   const loadComments = useCallback(
     () =>
       api(`${base}/comments`)
-        .then((list) => setComments({ list, error: null }))
-        .catch((e) => setComments((c) => ({ ...c, error: e.message }))),
-    [base],
+        .then((list) => setComments({ revision: revisionId, list, error: null }))
+        .catch((e) => setComments((c) => ({ ...c, revision: revisionId, error: e.message }))),
+    [base, revisionId],
   );
   useEffect(() => {
     if (revisionId == null) return;
-    setComments({ list: [], error: null });
-    setStatus({ value: null, error: null });
     loadComments();
     api(`${base}/review`)
-      .then((value) => setStatus({ value, error: null }))
-      .catch((e) => setStatus({ value: null, error: e.message }));
-  }, [base, revisionId, loadComments]);
+      .then((value) => setStatus({ revision: revisionId, value, error: null }))
+      .catch((e) => setStatus({ revision: revisionId, value: null, error: e.message }));
+  }, [base, revisionId, loadComments, reloadKey]);
 
   const post = useCallback(
     async (comment) => {
@@ -119,14 +119,21 @@ export function useRevisionReview(modelId, revisionId, onChanged) {
   const setVerdict = useCallback(
     async (state, comment) => {
       try {
-        setStatus({ value: await api(`${base}/review`, { method: "PUT", body: { state, comment } }), error: null });
+        const value = await api(`${base}/review`, { method: "PUT", body: { state, comment } });
+        setStatus({ revision: revisionId, value, error: null });
       } catch (e) {
         return e.message;
       }
       onChanged?.();
       return null;
     },
-    [base, onChanged],
+    [base, revisionId, onChanged],
   );
-  return { comments, status, post, setVerdict };
+  const current = (answer, empty) => (answer.revision === revisionId ? answer : { ...empty, error: null });
+  return {
+    comments: current(comments, { list: [] }),
+    status: current(status, { value: null }),
+    post,
+    setVerdict,
+  };
 }
