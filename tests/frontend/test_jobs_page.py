@@ -100,9 +100,9 @@ def test_a_check_of_a_model_with_an_error_shows_the_diagnostics(signed_in):
     revision = broken_revision(page, mid)
     open_jobs(page)
     page.get_by_label("Kind").select_option("check")
-    expect(page.get_by_role("combobox", name="Revision", exact=True)).to_have_value(
-        str(revision)
-    )  # the head by default
+    picker = page.get_by_role("combobox", name="Revision", exact=True)
+    expect(picker).to_have_value("")  # the head by default, as the service finds it when the job starts
+    expect(picker.locator("option").first).to_have_text(f"head of main (now #{revision})")
     job_id = start(page, "check")
     expect(page.get_by_test_id("job-page")).to_have_attribute("data-state", "succeeded", timeout=JOB_MS)
     assert job(page, job_id)["revision_id"] == revision
@@ -124,6 +124,17 @@ def test_a_check_of_a_model_with_an_error_shows_the_diagnostics(signed_in):
     expect(page.get_by_test_id("job-page")).to_have_attribute("data-state", "failed", timeout=JOB_MS)
     expect(page.get_by_test_id("job-error")).to_contain_text("does not pass the checker")
     expect(page.get_by_test_id("job-diagnostic").first).to_contain_text(errors[0]["code"])
+    assert "revision" not in job(page, int(page.url.rsplit("/", 1)[1]))["params"]
+
+    # the revision before it, picked in the form, passes
+    page.get_by_role("link", name="all jobs of this model").click()
+    page.get_by_label("Kind").select_option("check")
+    before = page.request.get(f"/api/models/{mid}/revisions/{revision}").json()["parent"]
+    page.get_by_role("combobox", name="Revision", exact=True).select_option(str(before))
+    job_id = start(page, "check")
+    expect(page.get_by_test_id("job-page")).to_have_attribute("data-state", "succeeded", timeout=JOB_MS)
+    expect(page.get_by_test_id("check-verdict")).to_contain_text("The model passes the checker: 0 errors")
+    assert job(page, job_id)["revision_id"] == before
 
 
 def test_a_long_simulation_is_cancelled_from_the_list(signed_in):
@@ -245,3 +256,33 @@ def test_a_benchmark_shows_means_and_intervals_of_both_revisions(signed_in):
     expect(save_rate.get_by_role("cell").first).to_have_text(
         f"{mean:.3f} [{mean - half:.3f}, {mean + half:.3f}]"
     )
+
+
+def test_a_long_text_file_is_shown_up_to_its_first_200_kb(signed_in):
+    page = signed_in
+    mid = model_id(page)
+    detail = page.request.get(f"/api/models/{mid}").json()
+    document = copy.deepcopy(detail["document"])
+    for processor in document["processors"][:5]:  # 300 KB of comments, which the documentation shows
+        processor["code"] += "// a long story\n" * 3_900
+    saved = page.request.post(
+        f"/api/models/{mid}/revisions",
+        data={"base": detail["revision"]["id"], "document": document, "message": "long doc"},
+    )
+    assert saved.status == 201, saved.text()
+    open_jobs(page)
+    page.get_by_label("Kind").select_option("generate")
+    targets = page.get_by_role("group", name="Targets")
+    targets.get_by_label("docs").check()
+    job_id = start(page, "generate")
+    expect(page.get_by_test_id("job-page")).to_have_attribute("data-state", "succeeded", timeout=JOB_MS)
+    model_md = next(a for a in job(page, job_id)["artifacts"] if a["name"] == "model.md")
+    assert model_md["size"] > 300_000
+    page.get_by_test_id("artifacts").locator('[data-name="model.md"]').get_by_role(
+        "button", name="show"
+    ).click()
+    expect(page.get_by_test_id("artifact-truncated")).to_contain_text("The first 200.0 KB of")
+    shown = page.get_by_test_id("artifact-text").locator("pre")
+    expect(shown).to_contain_text("// a long story")
+    length = shown.evaluate("pre => new TextEncoder().encode(pre.textContent).length")
+    assert 200 * 1024 - 4 <= length <= 200 * 1024

@@ -91,9 +91,11 @@ function JobRow({ modelId, listed }) {
       </td>
       <td>{job.created_by ?? "–"}</td>
       <td>{formatTime(job.created_at)}</td>
-      <td className="dd-actions">
-        {!finished && job.run && <a href={href("monitor", job.run)}>watch live</a>}
-        {!finished && <CancelButton job={job} />}
+      <td>
+        <div className="dd-actions">
+          {!finished && job.run && <a href={href("monitor", job.run)}>watch live</a>}
+          {!finished && <CancelButton job={job} />}
+        </div>
       </td>
     </tr>
   );

@@ -22,11 +22,11 @@ export default function StartJob({ modelId }) {
   useEffect(() => {
     Promise.all([api(`/models/${modelId}`), api(`/models/${modelId}/revisions?limit=200`)])
       .then(([model, listed]) => {
-        setHead(model.head);
+        setHead({ id: model.head, branch: model.default_branch });
         setRevisions(listed);
         // benchmark: compare with the revision before the head, if there is one
         const other = listed.find((r) => r.id !== model.head) || listed[0];
-        setForm((f) => ({ ...f, revision: String(model.head ?? ""), against: other ? String(other.id) : "" }));
+        setForm((f) => ({ ...f, against: other ? String(other.id) : "" }));
       })
       .catch((e) => setRefusal({ message: `the revisions cannot be read: ${e.message}`, field: null }));
   }, [modelId]);
@@ -56,7 +56,7 @@ export default function StartJob({ modelId }) {
   const simulating = kind === "simulate" || kind === "benchmark";
   const revisionOptions = (revisions || []).map((r) => (
     <option key={r.id} value={r.id}>
-      {revisionLabel(r, head)}
+      {revisionLabel(r, head?.id)}
     </option>
   ));
   return (
@@ -74,6 +74,8 @@ export default function StartJob({ modelId }) {
         <label>
           Revision
           <select {...field("revision")} disabled={!revisions}>
+            {/* no revision sent: the service takes the head as it is when the job starts */}
+            <option value="">{head ? `head of ${head.branch} (now #${head.id})` : "head"}</option>
             {revisionOptions}
           </select>
         </label>
