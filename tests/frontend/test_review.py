@@ -143,6 +143,39 @@ def test_a_revision_saved_meanwhile_shows_on_refresh(signed_in):
     expect(page.get_by_test_id("diff-summary")).to_have_attribute("data-layout-only", "true")
 
 
+def test_the_history_of_one_branch(signed_in):
+    page = signed_in
+    mid, seeded, _changed = changed_goalkeeper(page)
+    _, document = head_document(page, mid)
+    response = page.request.post(
+        f"/api/models/{mid}/revisions",
+        data={"base": seeded, "document": move_nodes(document), "message": "try", "branch": "experiment"},
+    )
+    assert response.status == 201, response.text()
+    tried = response.json()["id"]
+    review(page, mid)
+    history = page.get_by_test_id("history")
+    expect(history.locator("tbody tr")).to_have_count(3)
+    history.get_by_label("Branch").select_option("experiment")
+    expect(history.locator("tbody tr")).to_have_count(1)
+    expect(history.get_by_test_id(f"revision-{tried}")).to_contain_text("experiment head")
+    history.get_by_role("link", name=str(tried), exact=True).click()
+    expect(page.get_by_test_id("compare-base")).to_contain_text(f"revision {seeded}")
+    expect(page.get_by_test_id("state-f_spare")).to_have_attribute("data-status", "added")
+    expect(page.get_by_test_id("layout-changed")).to_be_visible()
+
+
+def test_a_broken_connection_says_so(signed_in):
+    page = signed_in
+    mid, _seeded, changed = changed_goalkeeper(page)
+    page.route("**/api/models/*/diff*", lambda route: route.abort())
+    review(page, mid, changed)
+    expect(page.get_by_test_id("review-error")).to_have_text(
+        "The comparison cannot be loaded: the service cannot be reached"
+    )
+    expect(page.get_by_test_id(f"revision-{changed}")).to_be_visible()  # the history still is there
+
+
 def test_a_comment_on_a_processor_and_one_on_a_code_line_show_where_they_belong(signed_in):
     page = signed_in
     mid, _seeded, changed = changed_goalkeeper(page)
@@ -182,6 +215,12 @@ def test_a_comment_on_an_unchanged_state_goes_to_the_panel(signed_in):
     panel.get_by_label("Comment on state a_keep").fill("keep the init at 1.0")
     panel.get_by_role("button", name="Post comment").click()
     expect(panel.get_by_test_id("comment")).to_contain_text("on state a_keep")
+    # A line the processor's code does not have: the service's reason, and nothing stored.
+    panel.get_by_label("Comment anchor").select_option("processor:goalie")
+    panel.get_by_label("Code line").fill("99")
+    panel.get_by_label("Comment on processor goalie, line 99").fill("this line?")
+    panel.get_by_role("button", name="Post comment").click()
+    expect(panel.get_by_test_id("comment-error")).to_contain_text("processor 'goalie' has")
     stored = page.request.get(f"/api/models/{mid}/revisions/{changed}/comments").json()
     assert [(c["body"], c["state"], c["processor"]) for c in stored] == [
         ("keep the init at 1.0", "a_keep", None)
@@ -257,6 +296,11 @@ def test_an_unknown_revision_says_which_one_is_missing(signed_in):
     expect(missing).to_contain_text("Revision 1000 is missing")
     expect(missing).to_contain_text(f"no revision 1000 of model {mid}")
     expect(page.get_by_test_id("history").locator("tbody tr")).to_have_count(1)  # still there to pick from
+    seeded = page.request.get(f"/api/models/{mid}").json()["head"]
+    review(page, mid, seeded)
+    expect(page.get_by_test_id("diff-summary")).to_have_text(
+        f"Revision {seeded} is the first of the model: it has no parent to compare with."
+    )
     review(page, mid, "latest")
     expect(page.get_by_test_id("review-missing")).to_contain_text("“latest” is not a revision number")
     page.goto(f"/#/models/{mid + 1000}/review")
