@@ -181,6 +181,10 @@ def test_refused_parameters_name_their_field(signed_in):
     expect(refusal).to_have_attribute("data-field", "targets")
     expect(page).to_have_url(re.compile(rf"#/models/{mid}/jobs$"))  # nothing started, we stay
     assert page.request.get(f"/api/models/{mid}/jobs").json() == []
+    expect(page.get_by_text("No jobs yet.")).to_be_visible()
+
+    page.goto(f"/#/models/{mid}/jobs/999")
+    expect(page.get_by_test_id("job-error")).to_have_text("Job 999 cannot be read: no job 999")
 
 
 def test_a_build_shows_its_compile_times_and_binaries(signed_in):

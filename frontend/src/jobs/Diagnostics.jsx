@@ -56,7 +56,7 @@ export function CheckAnswer({ answer }) {
   const warnings = answer.diagnostics.filter((d) => d.severity === "warning").length;
   return (
     <div className="dd-check-answer">
-      <p data-testid="check-verdict" className={answer.ok ? "dd-ok" : "error"}>
+      <p data-testid="check-verdict" className={answer.ok ? "dd-job-ok" : "error"}>
         {answer.ok ? "The model passes the checker" : "The model does not pass the checker"}: {errors} error
         {errors === 1 ? "" : "s"}, {warnings} warning{warnings === 1 ? "" : "s"}.
       </p>

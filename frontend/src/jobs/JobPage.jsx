@@ -78,7 +78,7 @@ export default function JobPage({ modelId, jobId }) {
           </a>
         )}
       </div>
-      <dl className="dd-stats">
+      <dl className="dd-job-stats">
         <Time label="created" at={job.created_at} />
         <Time label="started" at={job.started_at} />
         <Time label="finished" at={job.finished_at} />

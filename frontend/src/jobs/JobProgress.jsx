@@ -6,7 +6,7 @@ export default function JobProgress({ job }) {
   const value = job.state === "succeeded" ? 100 : percent(job.progress);
   return (
     <span className="dd-job-progress">
-      <span className={`dd-state state-${job.state}`} data-testid="job-state">
+      <span className={`dd-job-state job-state-${job.state}`} data-testid="job-state">
         {job.state}
       </span>
       {!FINISHED.has(job.state) && (

@@ -34,7 +34,7 @@ function CheckResultView({ job, result }) {
   }, [file?.url]);
   return (
     <>
-      <dl className="dd-stats">
+      <dl className="dd-job-stats">
         <Stat label="verdict" value={result.ok ? "ok" : "has errors"} id="check-ok" />
         <Stat label="errors" value={result.errors} />
         <Stat label="warnings" value={result.warnings} />
@@ -59,7 +59,7 @@ function BuildResultView({ result }) {
   const seconds = result.compile_s || {};
   return (
     <>
-      <dl className="dd-stats" data-testid="compile-seconds">
+      <dl className="dd-job-stats" data-testid="compile-seconds">
         {Object.entries(seconds).map(([file, s]) => (
           <Stat key={file} label={`compile ${file}`} value={`${s.toFixed(1)} s`} />
         ))}
@@ -75,7 +75,7 @@ export function Metrics({ result }) {
   const shots = result.shots || {};
   return (
     <>
-      <dl className="dd-stats" data-testid="metrics">
+      <dl className="dd-job-stats" data-testid="metrics">
         {Object.entries(result.score || {}).map(([team, goals]) => (
           <Stat key={team} label={`score ${team}`} value={goals} />
         ))}

@@ -62,7 +62,7 @@ export default function StartJob({ modelId }) {
   return (
     <form className="dd-start-job" onSubmit={submit} noValidate aria-label="start a job">
       <h2>Start a job</h2>
-      <div className="dd-fields">
+      <div className="dd-job-fields">
         <label>
           Kind
           <select {...field("kind")}>
