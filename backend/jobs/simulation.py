@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import tempfile
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -151,8 +152,33 @@ def simulate(spec: JobSpec, progress: Progress) -> JobOutcome:
     return JobOutcome(result.metrics, files)
 
 
+def _save_rate(m: dict) -> float | None:
+    shots = m["shots"]
+    return shots["saved"] / shots["on_target"] if shots["on_target"] else None
+
+
+def _metrics(runs: list[dict]) -> dict[str, Callable[[dict], float | None]]:
+    """The per-run figures a benchmark compares, by label (goals per team of the runs)."""
+    teams = sorted({team for m in runs for team in m["score"]})
+    return {
+        "save rate (saved / on target)": _save_rate,
+        **{f"goals scored by {team}": (lambda m, team=team: m["score"].get(team, 0)) for team in teams},
+        "shots saved": lambda m: m["shots"]["saved"],
+        "goals conceded (shots)": lambda m: m["shots"]["goals"],
+    }
+
+
+def _summary(values) -> dict | None:
+    """Mean, spread and 95 % interval over the seeds (sim.benchmark.Summary), or None with no value."""
+    from sim.benchmark import Summary
+
+    kept = tuple(float(v) for v in values if v is not None)
+    return Summary(kept).to_json() if kept else None
+
+
 def summarize(runs: list[dict]) -> dict[str, Any]:
-    """Means over seeds: the save rate of on-target shots (None without shots) and goals per team."""
+    """Over seeds: the pooled save rate of on-target shots (None without shots), mean goals per team,
+    and per figure of `_metrics` its mean, spread and 95 % interval over the seeds."""
     on_target = sum(m["shots"]["on_target"] for m in runs)
     saved = sum(m["shots"]["saved"] for m in runs)
     teams = sorted({team for m in runs for team in m["score"]})
@@ -160,7 +186,18 @@ def summarize(runs: list[dict]) -> dict[str, Any]:
         "runs": len(runs),
         "save_rate": saved / on_target if on_target else None,
         "goals": {team: sum(m["score"].get(team, 0) for m in runs) / len(runs) for team in teams},
+        "metrics": {label: _summary(map(of, runs)) for label, of in _metrics(runs).items()},
     }
+
+
+def _difference(ours: list[dict], theirs: list[dict]) -> dict[str, dict | None]:
+    """Per figure, the seed-by-seed difference (revision - against): runs of one seed share the
+    shots and the noise, so the difference's interval says whether one is really better."""
+    out = {}
+    for label, of in _metrics(ours + theirs).items():
+        pairs = [(of(a), of(b)) for a, b in zip(ours, theirs, strict=True)]
+        out[label] = _summary(a - b for a, b in pairs if a is not None and b is not None)
+    return out
 
 
 def benchmark(spec: JobSpec, progress: Progress) -> JobOutcome:
@@ -184,6 +221,7 @@ def benchmark(spec: JobSpec, progress: Progress) -> JobOutcome:
     result = {
         "seeds": seeds,
         "summary": {label: summarize(metrics) for label, metrics in runs.items()},
+        "difference": _difference(runs["revision"], runs["against"]),
         "runs": runs,
     }
     return JobOutcome(

@@ -87,6 +87,7 @@ class JobPublic(BaseModel):
     created_at: datetime
     started_at: datetime | None
     finished_at: datetime | None
+    created_by: str | None = Field(default=None, description="the name of who started it (null: deleted)")
     artifacts: list[ArtifactPublic]
     run: str | None = Field(default=None, description="the live run of a simulate job: /ws/runs/{run}")
 

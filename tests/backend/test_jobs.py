@@ -7,7 +7,8 @@ from __future__ import annotations
 import hashlib
 import io
 import json
-import time
+import math
+import statistics
 import zipfile
 from dataclasses import replace
 
@@ -127,6 +128,7 @@ def test_generate_job_stores_every_generated_file(server, owner):
     assert job.status_code == 202, job.text
     done = finished(owner, job.json()["id"])
     assert done["state"] == "succeeded", done
+    assert done["created_by"] == "olga"  # who started it
     names = [a["name"] for a in done["artifacts"]]
     assert names == done["result"]["files"] and names
     monitor = next(a for a in done["artifacts"] if a["name"].endswith(".json"))
@@ -222,12 +224,11 @@ def test_stopping_the_server_fails_the_jobs_it_was_running(app, db):
         # Checking and generating every target of 3,000 processors takes many seconds.
         job = owner.post(f"/api/models/{model['id']}/jobs", json={"kind": "generate"}).json()
         wait_for(lambda: owner.get(f"/api/jobs/{job['id']}").json()["state"] == "running")
-    start = time.monotonic()
     server.stop()
-    assert time.monotonic() - start < 5, "the server waited for the job instead of stopping it"
+    # Had the server waited for the job, it would have succeeded (no timing: machines are shared).
     with db.session() as session:
         row = session.get(Job, job["id"])
-        assert row.state == "failed" and row.error == STOPPED
+        assert (row.state, row.error) == ("failed", STOPPED), (row.state, row.error, row.message)
 
 
 def test_build_job_compiles_the_robot_program_and_the_library(server, owner):
@@ -261,6 +262,20 @@ def test_benchmark_job_compares_two_revisions_over_the_same_seeds(server, owner)
         assert result["summary"][side]["runs"] == 2 and result["summary"][side]["save_rate"] is not None
     # Seeded runs are deterministic: the slower keeper's save rate differs from the original's.
     assert result["summary"]["revision"]["save_rate"] != result["summary"]["against"]["save_rate"]
+    # Per figure over the seeds: the mean, and Student's t interval (1 degree of freedom: t = 12.706).
+    rates = {
+        side: [m["shots"]["saved"] / m["shots"]["on_target"] for m in result["runs"][side]]
+        for side in ("revision", "against")
+    }
+    for side, values in rates.items():
+        figure = result["summary"][side]["metrics"]["save rate (saved / on target)"]
+        half = 12.706 * statistics.stdev(values) / math.sqrt(2)
+        assert figure["values"] == values and figure["mean"] == pytest.approx(statistics.mean(values))
+        assert figure["ci95"] == pytest.approx(
+            [statistics.mean(values) - half, statistics.mean(values) + half]
+        )
+    paired = [a - b for a, b in zip(rates["revision"], rates["against"], strict=True)]
+    assert result["difference"]["save rate (saved / on target)"]["values"] == pytest.approx(paired)
     assert [a["name"] for a in done["artifacts"]] == ["benchmark.json"]
 
 

@@ -7,9 +7,7 @@ from __future__ import annotations
 
 import copy
 import io
-import math
 import re
-import statistics
 import zipfile
 
 from playwright.sync_api import expect
@@ -252,14 +250,15 @@ def test_a_benchmark_shows_means_and_intervals_of_both_revisions(signed_in):
     table = page.get_by_test_id("benchmark")
     expect(table.locator("thead")).to_contain_text(f"revision #{head}")
     expect(table.locator("thead")).to_contain_text(f"against #{head}")
-    runs = result["runs"]["revision"]
-    rates = [m["shots"]["saved"] / m["shots"]["on_target"] for m in runs]
-    mean = statistics.mean(rates)
-    half = 4.303 * statistics.stdev(rates) / math.sqrt(3)  # Student's t(0.975) with 2 degrees of freedom
+    # The page shows the service's figures (their arithmetic is tested in tests/backend/test_jobs.py).
+    rates = [m["shots"]["saved"] / m["shots"]["on_target"] for m in result["runs"]["revision"]]
+    figure = result["summary"]["revision"]["metrics"]["save rate (saved / on target)"]
+    assert figure["values"] == rates
+    (low, high), mean = figure["ci95"], figure["mean"]
     save_rate = table.get_by_role("row", name=re.compile(r"^save rate \(saved"))
-    expect(save_rate.get_by_role("cell").first).to_have_text(
-        f"{mean:.3f} [{mean - half:.3f}, {mean + half:.3f}]"
-    )
+    expect(save_rate.get_by_role("cell").first).to_have_text(f"{mean:.3f} [{low:.3f}, {high:.3f}]")
+    # Both sides are the same revision: the seed-by-seed difference is exactly 0.
+    expect(save_rate.get_by_role("cell").last).to_have_text("0.000 [0.000, 0.000]")
 
 
 def test_a_long_text_file_is_shown_up_to_its_first_200_kb(signed_in):

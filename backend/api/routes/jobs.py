@@ -99,6 +99,7 @@ def job_public(session: Session, job: Job) -> JobPublic:
         created_at=job.created_at,
         started_at=job.started_at,
         finished_at=job.finished_at,
+        created_by=session.get(User, job.created_by).name if job.created_by is not None else None,
         artifacts=[
             ArtifactPublic(
                 id=a.id,

@@ -5,7 +5,6 @@ import { useEffect, useState } from "react";
 import { readText } from "./artifact.js";
 import { CheckAnswer } from "./Diagnostics.jsx";
 import { formatNumber } from "./format.js";
-import { benchmarkRows } from "./stats.js";
 
 export default function JobResult({ job }) {
   const result = job.result;
@@ -117,17 +116,14 @@ export function Metrics({ result }) {
   );
 }
 
-/** "0.667 [0.421, 0.912]": the mean and its 95 % interval, or the mean alone from one seed. */
-function interval({ mean, low, high }) {
-  if (mean === null) return "–";
-  if (low === null) return mean.toFixed(3);
-  return `${mean.toFixed(3)} [${low.toFixed(3)}, ${high.toFixed(3)}]`;
-}
 
 function BenchmarkResultView({ job, result }) {
-  const rows = benchmarkRows(result.runs);
   const names = { revision: `#${job.revision_id}`, against: `#${job.params.against}` };
-  const sides = Object.keys(result.runs || {});
+  const sides = Object.keys(result.summary || {});
+  // The service's figures over the seeds (sim.benchmark: mean and Student's t interval), and the
+  // seed-by-seed difference: runs of one seed share the shots and the noise.
+  const labels = Object.keys(result.summary?.[sides[0]]?.metrics || {});
+  const difference = result.difference || {};
   return (
     <>
       <p>
@@ -142,31 +138,42 @@ function BenchmarkResultView({ job, result }) {
                 {side} {names[side]}
               </th>
             ))}
+            <th>difference (revision − against)</th>
           </tr>
         </thead>
         <tbody>
-          {rows.map((row) => (
-            <tr key={row.label}>
-              <th>{row.label}</th>
+          {labels.map((label) => (
+            <tr key={label}>
+              <th>{label}</th>
               {sides.map((side) => (
                 <td key={side} className="dd-number">
-                  {interval(row.sides[side])}
+                  {interval(result.summary[side].metrics[label])}
                 </td>
               ))}
+              <td className="dd-number">{interval(difference[label])}</td>
             </tr>
           ))}
           <tr>
-            <th>save rate over all seeds (service's summary)</th>
+            <th>save rate over all seeds (pooled shots)</th>
             {sides.map((side) => (
               <td key={side} className="dd-number">
                 {formatNumber(result.summary?.[side]?.save_rate, 3)}
               </td>
             ))}
+            <td />
           </tr>
         </tbody>
       </table>
     </>
   );
+}
+
+/** "0.667 [0.421, 0.912]": the mean and its 95 % interval, or the mean alone from one seed. */
+function interval(figure) {
+  if (!figure) return "–";
+  const { mean, ci95, values } = figure;
+  if (values.length < 2) return mean.toFixed(3);
+  return `${mean.toFixed(3)} [${ci95[0].toFixed(3)}, ${ci95[1].toFixed(3)}]`;
 }
 
 function Stat({ label, value, id }) {
