@@ -127,14 +127,14 @@ def test_a_slow_check_does_not_hold_up_other_saves(admin, model, monkeypatch):
         )
         assert entered.wait(10)
         time.sleep(0.2)  # both slow requests are inside the checker now
-        started = time.monotonic()
         quick = admin.post(
             f"/api/models/{model['id']}/revisions",
             json={"base": model["head"], "document": sample_document()},
         )
-        elapsed = time.monotonic() - started
+        # Both slow requests are still held inside the checker: the save did not wait for them.
+        held = not slow_validate.done() and not slow_save.done()
         release.set()
         assert quick.status_code == 201
-        assert elapsed < 5, f"a save waited {elapsed:.1f} s for a running check"
+        assert held, "a save waited for a running check"
         assert slow_validate.result().status_code == 200
         assert slow_save.result().status_code == 201

@@ -4,8 +4,6 @@ schedule out, incremental processor edits, error frames that keep the connection
 from __future__ import annotations
 
 import json
-import statistics
-import time
 
 import pytest
 import yaml
@@ -69,21 +67,17 @@ def test_a_good_draft_is_ok_with_its_schedule_a_broken_one_gets_diagnostics(serv
         assert fixed["ok"] is True and fixed["schedule"] == good["schedule"]
 
 
-def test_the_draft_starts_as_the_head_and_edits_are_fast(server, setup, keeper):
+def test_the_draft_starts_as_the_head_and_processor_edits_answer_in_order(server, setup, keeper):
     model, tokens = setup
     code = keeper["processors"][0]["code"]
     with live(server, model["id"], tokens["olga"]) as ws:
         first = ask(ws, {"processor": "goal_line", "code": code})  # no document sent: the head's
         assert first["ok"] is True
-        times = []
         for i in range(30):
             edited = code.replace("IR_BASE", f"(IR_BASE + {i}.0)") if i % 2 else code
-            start = time.perf_counter()
             answer = ask(ws, {"processor": "goal_line", "code": edited, "seq": i})
-            times.append(time.perf_counter() - start)
             assert answer["seq"] == i and answer["ok"] is True
-    # The target is a round trip under 50 ms for the examples on loopback.
-    assert statistics.median(times) < 0.050, times
+    # (The round trip's latency, target < 50 ms, is measured by `dd-designer bench service`.)
 
 
 def test_malformed_messages_get_an_error_frame_and_the_connection_stays(server, setup, keeper):

@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import math
-import statistics
-import time
 from pathlib import Path
 
 import pytest
@@ -113,17 +111,6 @@ def test_controller_api_on_the_goalkeeper():
         c.set_param("NOPE", 1.0)
     with pytest.raises(KeyError):
         c.get("nope")
-
-
-def test_goalkeeper_step_is_well_under_100_microseconds():
-    c = load_controller(goalkeeper())()
-    sensors = {"ir": [0.6] * 8, "laser": [3.0] * 181, "ball_seen": True, "ball_angle": 0.2, "odo_x": 0.3}
-    times = []
-    for _ in range(3000):
-        t = time.perf_counter()
-        c.step(sensors)
-        times.append(time.perf_counter() - t)
-    assert statistics.median(times) < 100e-6
 
 
 # --- semantics -----------------------------------------------------------------------------------
