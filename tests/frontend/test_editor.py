@@ -508,3 +508,72 @@ def test_a_refused_save_shows_why_and_keeps_the_draft(signed_in, service):
     expect(code_editor(page)).to_contain_text("// a viewer's idea")
     expect(page.get_by_test_id("base")).to_contain_text("unsaved changes")
     assert head_document(page, model_id)[0] == before
+
+
+def commit_field(panel, label, text):
+    """Type `text` into the panel's field `label` and leave it with Enter (one edit of the draft)."""
+    field = panel.get_by_label(label, exact=True)
+    field.fill(text)
+    field.press("Enter")
+
+
+def test_a_states_properties_are_edited_checked_live_and_saved_with_their_types(signed_in):
+    page = signed_in
+    model_id = open_model(page)
+    page.get_by_test_id("state-a_avoid").click()
+    panel = page.get_by_test_id("state-panel")
+    expect(panel).to_contain_text("a_avoid")
+    panel.get_by_label("Public").check()
+    commit_field(panel, "Init", "1.0")
+    commit_field(panel, "Range", "0, 1.0")
+    commit_field(panel, "Unit", "1")
+    panel.get_by_label("Doc").fill("activation of avoid obstacle, shared")
+    panel.get_by_label("Unit").focus()  # the doc is committed when it is left
+    expect(page.get_by_test_id("state-a_avoid")).to_contain_text("⇄")  # drawn as public
+    expect(page.get_by_test_id("check-verdict")).to_have_text("ok")
+
+    # An activation must be a float: the checker says so for an int, and again when it is fixed.
+    commit_field(panel, "Type", "int")
+    diagnostic = page.get_by_test_id("diagnostic").filter(has_text="E022")
+    expect(diagnostic).to_contain_text("a_avoid")
+    expect(page.get_by_test_id("check-verdict")).to_have_text(re.compile(r"^\d+ errors?"))
+    commit_field(panel, "Type", "float[0]")  # no such type: the document's own check
+    expect(page.get_by_test_id("diagnostic").filter(has_text="E001")).to_contain_text("array dimensions")
+    commit_field(panel, "Type", "")
+    expect(page.get_by_test_id("check-verdict")).to_have_text("ok")
+    # Text that is no value at all is refused before the draft changes.
+    commit_field(panel, "Init", "one")
+    expect(panel.get_by_role("alert")).to_have_text("one is not a number, true or false")
+
+    save(page, "share a_avoid")
+    expect(page.get_by_role("status")).to_contain_text("saved as revision")
+    _, stored = head_document(page, model_id)
+    a_avoid = next(s for s in stored["states"] if s["name"] == "a_avoid")
+    assert a_avoid == {
+        "name": "a_avoid",
+        "class": "activation",
+        "init": 1.0,
+        "public": True,
+        "range": [0, 1.0],
+        "unit": "1",
+        "doc": "activation of avoid obstacle, shared",
+    }
+    assert isinstance(a_avoid["init"], float)  # 1.0 is not the int 1
+    assert isinstance(a_avoid["range"][0], int) and isinstance(a_avoid["range"][1], float)
+
+
+def test_unsetting_public_and_init_removes_them_from_the_document(signed_in):
+    page = signed_in
+    model_id = open_model(page)
+    page.get_by_test_id("state-a_keep").click()
+    panel = page.get_by_test_id("state-panel")
+    expect(panel.get_by_label("Public")).to_be_checked()
+    expect(panel.get_by_label("Init", exact=True)).to_have_value("1.0")
+    panel.get_by_label("Public").uncheck()
+    commit_field(panel, "Init", "")
+    expect(page.get_by_test_id("state-a_keep")).not_to_contain_text("⇄")
+    save(page, "a_keep private")
+    expect(page.get_by_role("status")).to_contain_text("saved as revision")
+    _, stored = head_document(page, model_id)
+    a_keep = next(s for s in stored["states"] if s["name"] == "a_keep")
+    assert "public" not in a_keep and "init" not in a_keep, a_keep

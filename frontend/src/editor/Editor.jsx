@@ -7,6 +7,7 @@ import * as edits from "./edits.js";
 import GraphView from "./GraphView.jsx";
 import { getModelJson } from "./json.js";
 import { useLiveCheck } from "./live.js";
+import { nameProblem } from "./names.js";
 import ProcessorPanel from "./ProcessorPanel.jsx";
 import SavePanel from "./SavePanel.jsx";
 import { useSaving } from "./saving.js";
@@ -117,6 +118,19 @@ export default function Editor({ modelId }) {
     setDraft(next);
     live.current?.sendCode(name, code);
   }, []);
+  /** Rename processor or state `from` (`type`) to `to`: why not, or null once it is done. */
+  const onRename = useCallback(
+    (type, from, to) => {
+      if (to === from) return null;
+      const why = nameProblem(to, draftRef.current, platform, { processor: type === "processor" });
+      if (why) return why;
+      change((d) => (type === "processor" ? edits.renameProcessor : edits.renameState)(d, from, to));
+      setSelection({ type, name: to });
+      setReveal(null);
+      return null;
+    },
+    [change, platform],
+  );
   const onEdit = useCallback(
     (edit) => change((d) => (edit.read ? edits.addRead(d, ...edit.read) : edits.addWrite(d, ...edit.write))),
     [change],
@@ -205,6 +219,7 @@ export default function Editor({ modelId }) {
               reveal={reveal}
               onCode={(code) => onCode(processor.name, code)}
               onField={(field, value) => change((d) => edits.setProcessorField(d, processor.name, field, value))}
+              onRename={(name) => onRename("processor", processor.name, name)}
               onRemoveLink={(kind, entry) =>
                 change((d) => (kind === "read" ? edits.removeRead : edits.removeWrite)(d, processor.name, entry))
               }
@@ -221,8 +236,11 @@ export default function Editor({ modelId }) {
               info={stateInfo(draft, platform, state)}
               draft={draft}
               platform={platform}
+              codeKey={codeKey}
               onClass={(cls) => change((d) => edits.setStateFields(d, state, { class: cls }))}
               onActuator={(actuator) => change((d) => edits.setStateFields(d, state, { actuator: actuator || undefined }))}
+              onFields={(fields) => change((d) => edits.setStateFields(d, state, fields))}
+              onRename={(name) => onRename("state", state, name)}
               onDelete={() => {
                 change((d) => edits.removeState(d, state));
                 setSelection(null);

@@ -1,29 +1,8 @@
-// The selected processor: its kind, behavior, level, what it reads and writes, and its code.
-import { useState } from "react";
+// The selected processor: its name, kind, behavior, level, doc, what it reads and writes, and its code.
 import CodePanel from "./CodePanel.jsx";
 import { PROCESSOR_KINDS } from "./edits.js";
+import { LazyField } from "./fields.jsx";
 import { KIND_LABEL } from "./nodes.jsx";
-
-/** A text field that changes the draft when it is left or Enter is pressed, not on every key. */
-function LazyField({ label, value, onCommit, ...rest }) {
-  const [text, setText] = useState(value ?? "");
-  const commit = () => {
-    if (text !== (value ?? "")) onCommit(text);
-  };
-  return (
-    <label>
-      {label}
-      <input
-        aria-label={label}
-        value={text}
-        onChange={(e) => setText(e.target.value)}
-        onBlur={commit}
-        onKeyDown={(e) => e.key === "Enter" && commit()}
-        {...rest}
-      />
-    </label>
-  );
-}
 
 function Links({ title, entries, onRemove }) {
   return (
@@ -42,7 +21,18 @@ function Links({ title, entries, onRemove }) {
   );
 }
 
-export default function ProcessorPanel({ processor, codeKey, diagnostics, reveal, onCode, onField, onRemoveLink, onDelete }) {
+/** `onRename(name)` answers why a name is refused, else renames (and this panel goes with it). */
+export default function ProcessorPanel({
+  processor,
+  codeKey,
+  diagnostics,
+  reveal,
+  onCode,
+  onField,
+  onRename,
+  onRemoveLink,
+  onDelete,
+}) {
   const reads = Array.isArray(processor.reads) ? processor.reads : [];
   const writes = Array.isArray(processor.writes) ? processor.writes : [];
   const mine = diagnostics.filter((d) => d.processor === processor.name);
@@ -52,6 +42,7 @@ export default function ProcessorPanel({ processor, codeKey, diagnostics, reveal
         {processor.name} <span className={`dd-kind kind-${processor.kind}`}>{KIND_LABEL[processor.kind] || processor.kind}</span>
       </h3>
       <div className="dd-fields" key={`${processor.name}@${codeKey}`}>
+        <LazyField label="Name" value={processor.name} onCommit={(v) => onRename(v.trim())} />
         <label>
           Kind
           <select aria-label="Kind" value={processor.kind} onChange={(e) => onField("kind", e.target.value)}>
@@ -74,8 +65,14 @@ export default function ProcessorPanel({ processor, codeKey, diagnostics, reveal
             onCommit={(v) => onField("level", v === "" ? undefined : Number.parseInt(v, 10))}
           />
         )}
+        <LazyField
+          label="Doc"
+          multiline
+          maxLength={4000}
+          value={typeof processor.doc === "string" ? processor.doc : ""}
+          onCommit={(v) => onField("doc", v.trim() ? v : undefined)}
+        />
       </div>
-      {typeof processor.doc === "string" && processor.doc && <p className="dd-doc muted">{processor.doc}</p>}
       <Links title="reads" entries={reads} onRemove={(entry) => onRemoveLink("read", entry)} />
       <Links title="writes" entries={writes} onRemove={(entry) => onRemoveLink("write", entry)} />
       <CodePanel

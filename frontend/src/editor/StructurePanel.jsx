@@ -2,23 +2,16 @@
 import { useState } from "react";
 import { PROCESSOR_KINDS, STATE_CLASSES, isMapping, takenNames } from "./edits.js";
 import { parseScalar, scalarText } from "./json.js";
+import { nameProblem } from "./names.js";
 
-const IDENTIFIER = /^[A-Za-z_][A-Za-z0-9_]*$/;
-
-function nameProblem(name, draft) {
-  if (!IDENTIFIER.test(name)) return `${name || "a name"} is not a name: letters, digits and _, not starting with a digit`;
-  if (takenNames(draft).has(name)) return `${name} is taken`;
-  return null;
-}
-
-function AddProcessor({ draft, onAdd }) {
+function AddProcessor({ draft, platform, onAdd }) {
   const [name, setName] = useState("");
   const [kind, setKind] = useState(PROCESSOR_KINDS[0]);
   const [problem, setProblem] = useState(null);
   const submit = (event) => {
     event.preventDefault();
     const trimmed = name.trim();
-    const why = nameProblem(trimmed, draft);
+    const why = nameProblem(trimmed, draft, platform, { processor: true });
     setProblem(why);
     if (why) return;
     onAdd(trimmed, kind);
@@ -42,7 +35,7 @@ function AddProcessor({ draft, onAdd }) {
   );
 }
 
-function AddState({ draft, actuators, onAdd }) {
+function AddState({ draft, platform, actuators, onAdd }) {
   const [name, setName] = useState("");
   const [cls, setCls] = useState(STATE_CLASSES[0]);
   const [actuator, setActuator] = useState(actuators[0] || "");
@@ -50,7 +43,7 @@ function AddState({ draft, actuators, onAdd }) {
   const submit = (event) => {
     event.preventDefault();
     const trimmed = name.trim();
-    const why = nameProblem(trimmed, draft);
+    const why = nameProblem(trimmed, draft, platform);
     setProblem(why);
     if (why) return;
     onAdd(trimmed, cls, actuator);
@@ -82,13 +75,13 @@ function AddState({ draft, actuators, onAdd }) {
 }
 
 /** One parameter: the draft changes when a field is left with a valid name and value. */
-function ParameterRow({ name, value, draft, onSet, onRemove }) {
+function ParameterRow({ name, value, draft, platform, onSet, onRemove }) {
   const [key, setKey] = useState(name);
   const [text, setText] = useState(scalarText(value));
   const [problem, setProblem] = useState(null);
   const commit = () => {
     const parsed = parseScalar(text);
-    const why = key !== name ? nameProblem(key.trim(), draft) : null;
+    const why = key !== name ? nameProblem(key.trim(), draft, platform) : null;
     if (why || parsed === null) {
       setProblem(why || `${text || "nothing"} is not a number, true or false`);
       return;
@@ -123,7 +116,7 @@ function ParameterRow({ name, value, draft, onSet, onRemove }) {
   );
 }
 
-function Parameters({ draft, onSet, onRemove }) {
+function Parameters({ draft, platform, onSet, onRemove }) {
   const [name, setName] = useState("");
   const [value, setValue] = useState("");
   const [problem, setProblem] = useState(null);
@@ -131,7 +124,7 @@ function Parameters({ draft, onSet, onRemove }) {
   const add = (event) => {
     event.preventDefault();
     const parsed = parseScalar(value);
-    const why = nameProblem(name.trim(), draft) || (parsed === null ? `${value || "nothing"} is not a number, true or false` : null);
+    const why = nameProblem(name.trim(), draft, platform) || (parsed === null ? `${value || "nothing"} is not a number, true or false` : null);
     setProblem(why);
     if (why) return;
     onSet(name.trim(), parsed);
@@ -143,7 +136,7 @@ function Parameters({ draft, onSet, onRemove }) {
       <table className="dd-parameters" data-testid="parameters">
         <tbody>
           {parameters.map(([k, v]) => (
-            <ParameterRow key={`${k}=${scalarText(v)}`} name={k} value={v} draft={draft} onSet={onSet} onRemove={onRemove} />
+            <ParameterRow key={`${k}=${scalarText(v)}`} name={k} value={v} draft={draft} platform={platform} onSet={onSet} onRemove={onRemove} />
           ))}
           <tr>
             <td>
@@ -172,10 +165,10 @@ export default function StructurePanel({ draft, platform, onAddProcessor, onAddS
   return (
     <section className="dd-panel" data-testid="structure-panel">
       <h3>Add</h3>
-      <AddProcessor draft={draft} onAdd={onAddProcessor} />
-      <AddState draft={draft} actuators={actuators} onAdd={onAddState} />
+      <AddProcessor draft={draft} platform={platform} onAdd={onAddProcessor} />
+      <AddState draft={draft} platform={platform} actuators={actuators} onAdd={onAddState} />
       <h3>Parameters</h3>
-      <Parameters draft={draft} onSet={onSetParameter} onRemove={onRemoveParameter} />
+      <Parameters draft={draft} platform={platform} onSet={onSetParameter} onRemove={onRemoveParameter} />
     </section>
   );
 }

@@ -148,3 +148,61 @@ export function setStateFields(draft, name, fields) {
     }),
   };
 }
+
+const escaped = (text) => text.replace(/[.*+?^${}()|[\]\\]/g, "\\$&");
+// Comments of the equation language; the language has no strings, so the rest is code.
+const COMMENT = /\/\/[^\n]*|\/\*[\s\S]*?(?:\*\/|$)/g;
+
+/**
+ * `code` with every whole identifier `from` (also in `mates.from`) made `to`; comments stay as
+ * they are. `renameIdentifier("a' = -a + ab;", "a", "b")` is `"b' = -b + ab;"`.
+ */
+export function renameIdentifier(code, from, to) {
+  if (typeof code !== "string") return code;
+  const word = new RegExp(`(?<![A-Za-z0-9_])${escaped(from)}(?![A-Za-z0-9_])`, "g");
+  let out = "";
+  let at = 0;
+  for (const comment of code.matchAll(COMMENT)) {
+    out += code.slice(at, comment.index).replace(word, to) + comment[0];
+    at = comment.index + comment[0].length;
+  }
+  return out + code.slice(at).replace(word, to);
+}
+
+/** The layout with `to` placed where `from` was; `from` keeps its place while `keep` says it is still used. */
+function renamedLayout(draft, from, to, keep) {
+  const layout = layoutOf(draft);
+  if (!(from in layout)) return draft;
+  const entries = Object.entries(layout).flatMap(([k, v]) => {
+    if (k === to) return [];
+    if (k !== from) return [[k, v]];
+    return keep ? [[k, v], [to, v]] : [[to, v]];
+  });
+  return { ...draft, layout: Object.fromEntries(entries) };
+}
+
+/** Processor `from` called `to`, and its layout position with it (the schedule follows from the check). */
+export function renameProcessor(draft, from, to) {
+  const renamed = mapProcessor(draft, from, (p) => ({ ...p, name: to }));
+  return renamedLayout(renamed, from, to, statesOf(draft).some((s) => s?.name === from));
+}
+
+/** State `from` called `to` everywhere: its declaration, reads (`mates.` too), writes, layout, code. */
+export function renameState(draft, from, to) {
+  const entry = (e) => (e === from ? to : e === `mates.${from}` ? `mates.${to}` : e);
+  const renamed = {
+    ...draft,
+    states: statesOf(draft).map((s) => (s?.name === from ? { ...s, name: to } : s)),
+    processors: processorsOf(draft).map((p) =>
+      p && typeof p === "object"
+        ? {
+            ...p,
+            ...(Array.isArray(p.reads) ? { reads: p.reads.map(entry) } : {}),
+            ...(Array.isArray(p.writes) ? { writes: p.writes.map(entry) } : {}),
+            ...(typeof p.code === "string" ? { code: renameIdentifier(p.code, from, to) } : {}),
+          }
+        : p,
+    ),
+  };
+  return renamedLayout(renamed, from, to, processorsOf(draft).some((p) => p?.name === from));
+}
