@@ -510,11 +510,11 @@ def test_a_refused_save_shows_why_and_keeps_the_draft(signed_in, service):
     assert head_document(page, model_id)[0] == before
 
 
-def commit_field(panel, label, text):
-    """Type `text` into the panel's field `label` and leave it with Enter (one edit of the draft)."""
+def commit_field(panel, label, text, key="Enter"):
+    """Type `text` into the panel's field `label` and commit it with `key` (one edit of the draft)."""
     field = panel.get_by_label(label, exact=True)
     field.fill(text)
-    field.press("Enter")
+    field.press(key)
 
 
 def test_a_states_properties_are_edited_checked_live_and_saved_with_their_types(signed_in):
@@ -577,3 +577,123 @@ def test_unsetting_public_and_init_removes_them_from_the_document(signed_in):
     _, stored = head_document(page, model_id)
     a_keep = next(s for s in stored["states"] if s["name"] == "a_keep")
     assert "public" not in a_keep and "init" not in a_keep, a_keep
+
+
+def test_renaming_a_state_renames_its_reads_writes_and_uses_in_code_and_nothing_similar(signed_in):
+    page = signed_in
+    model_id = open_model(page)
+    _, before = head_document(page, model_id)
+    page.get_by_test_id("state-dy").click()
+    panel = page.get_by_test_id("state-panel")
+    commit_field(panel, "Name", "y_error")
+    expect(panel).to_have_attribute("aria-label", "state y_error")  # the selection follows
+    expect(page.get_by_test_id("state-y_error")).to_be_visible()
+    expect(page.get_by_test_id("state-dy")).to_have_count(0)
+    expect(page.get_by_test_id("check-verdict")).to_have_text("ok")  # every use was renamed
+    save(page, "dy is the y error")
+    expect(page.get_by_role("status")).to_contain_text("saved as revision")
+    _, stored = head_document(page, model_id)
+    processors = {p["name"]: p for p in stored["processors"]}
+    assert "dy" not in {s["name"] for s in stored["states"]}
+    assert next(s for s in stored["states"] if s["name"] == "y_error")["unit"] == "m"
+    assert processors["goal_line"]["writes"] == ["phi", "y_error", "corner_ahead", "corner_behind"]
+    assert processors["keep_goal"]["reads"] == ["theta", "phi", "y_error"]
+    assert "w_keep = -H * phi - y_error * u_keep * sinc(phi);" in processors["keep_goal"]["code"]
+    assert "abs(y_error) < DISPLACED_DY" in processors["position"]["code"]
+    # dyo (dy is a prefix of it), DISPLACED_DY and the other processors' code are as they were.
+    old = {p["name"]: p for p in before["processors"]}
+    assert processors["odometry_home"]["code"] == old["odometry_home"]["code"]
+    assert "float dyo = -odo_y;" in processors["odometry_home"]["code"]
+    unchanged = {"goalie", "keep_goal_act", "ball_bearing"}
+    assert all(processors[n] == old[n] for n in unchanged)
+    assert not re.search(r"\bdy\b", str(stored["processors"]))
+
+
+def test_renaming_a_processor_moves_its_layout_and_schedule_entry(signed_in):
+    page = signed_in
+    model_id = open_model(page)
+    page.get_by_test_id("processor-goalie").click()
+    panel = page.get_by_test_id("processor-panel")
+    commit_field(panel, "Name", "keeper_fsm")
+    expect(panel).to_have_attribute("aria-label", "processor keeper_fsm")
+    expect(code_editor(page)).to_contain_text("static int mode = 0;")
+    schedule = page.get_by_test_id("schedule")
+    expect(schedule.get_by_role("button", name="keeper_fsm")).to_be_visible()
+    expect(schedule.get_by_role("button", name="goalie", exact=True)).to_have_count(0)
+    expect(page.get_by_test_id("check-verdict")).to_have_text("ok")
+    node = page.get_by_test_id("processor-keeper_fsm")
+    expect(node).to_be_visible()
+    commit_field(panel, "Doc", "The goal keeper's finite state machine.", key="Control+Enter")
+    save(page, "goalie is keeper_fsm")
+    expect(page.get_by_role("status")).to_contain_text("saved as revision")
+    head, stored = head_document(page, model_id)
+    names = [p["name"] for p in stored["processors"]]
+    assert "goalie" not in names and names[4] == "keeper_fsm"
+    keeper = stored["processors"][4]
+    assert keeper["behavior"] == "goalie"  # a behavior is a name of its own
+    assert keeper["doc"] == "The goal keeper's finite state machine."
+    assert stored["layout"]["keeper_fsm"] == [340, 200] and "goalie" not in stored["layout"]
+    check = page.request.get(f"/api/models/{model_id}/revisions/{head}").json()["check"]
+    assert "keeper_fsm" in [entry["processor"] for entry in check["schedule"]], check
+
+
+def test_a_taken_or_invalid_name_is_refused_and_nothing_changes(signed_in):
+    page = signed_in
+    open_model(page)
+    page.get_by_test_id("processor-goalie").click()
+    panel = page.get_by_test_id("processor-panel")
+    for name, why in [
+        ("keep_goal", "keep_goal is taken"),  # another processor
+        ("phi", "phi is taken"),  # a state
+        ("ir", "ir is taken"),  # a sensor of the platform
+        ("2nd", "2nd is not a name"),
+        ("superposition", "superposition names the generated last step"),
+        ("mates", "mates is a keyword"),
+    ]:
+        commit_field(panel, "Name", name)
+        expect(panel.get_by_role("alert")).to_contain_text(why)
+    expect(panel).to_have_attribute("aria-label", "processor goalie")
+    expect(page.get_by_test_id("processor-goalie")).to_be_visible()
+    page.get_by_test_id("state-phi").click()
+    state = page.get_by_test_id("state-panel")
+    commit_field(state, "Name", "theta")
+    expect(state.get_by_role("alert")).to_have_text("theta is taken")
+    commit_field(state, "Name", "PI")
+    expect(state.get_by_role("alert")).to_contain_text("PI is a built-in constant")
+    expect(page.get_by_test_id("state-phi")).to_be_visible()
+    expect(page.get_by_test_id("base")).not_to_contain_text("unsaved changes")  # the draft is as loaded
+
+
+def test_renaming_a_public_state_renames_the_mates_reads_and_leaves_comments(signed_in):
+    page = signed_in
+    model_id = open_model(page)
+    base, document = head_document(page, model_id)
+    extra = "float best = max(mates.a_keep); // the a_keep of the best mate\n"
+    processors = [
+        {**p, "reads": [*p["reads"], "mates.a_keep"], "code": extra + p["code"]}
+        if p["name"] == "goalie"
+        else p
+        for p in document["processors"]
+    ]
+    mine = page.request.post(
+        f"/api/models/{model_id}/revisions",
+        data={"base": base, "document": {**document, "processors": processors}, "message": "mates"},
+    )
+    assert mine.status == 201, mine.text()
+    page.reload()
+    expect(page.get_by_test_id("live-status")).to_have_text("live")
+    page.get_by_test_id("state-a_keep").click()
+    commit_field(page.get_by_test_id("state-panel"), "Name", "a_guard")
+    expect(page.get_by_test_id("state-panel")).to_have_attribute("aria-label", "state a_guard")
+    expect(page.get_by_test_id("check-verdict")).to_have_text(re.compile("^ok"))
+    save(page, "a_keep is a_guard")
+    expect(page.get_by_role("status")).to_contain_text("saved as revision")
+    _, stored = head_document(page, model_id)
+    processors = {p["name"]: p for p in stored["processors"]}
+    assert processors["goalie"]["reads"][-1] == "mates.a_guard"
+    assert processors["goalie"]["code"].startswith(
+        "float best = max(mates.a_guard); // the a_keep of the best mate\n"
+    )
+    assert processors["keep_goal_act"]["writes"] == ["a_guard"]
+    assert processors["keep_goal_act"]["code"] == "a_guard' = (-a_guard + f_keep) / GAMMA;\n"
+    assert next(s for s in stored["states"] if s["name"] == "a_guard")["public"] is True
