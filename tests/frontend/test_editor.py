@@ -649,6 +649,7 @@ def test_a_taken_or_invalid_name_is_refused_and_nothing_changes(signed_in):
         ("2nd", "2nd is not a name"),
         ("superposition", "superposition names the generated last step"),
         ("mates", "mates is a keyword"),
+        ("wrap_angle", "wrap_angle is a function"),  # of the platform
     ]:
         commit_field(panel, "Name", name)
         expect(panel.get_by_role("alert")).to_contain_text(why)
@@ -660,6 +661,8 @@ def test_a_taken_or_invalid_name_is_refused_and_nothing_changes(signed_in):
     expect(state.get_by_role("alert")).to_have_text("theta is taken")
     commit_field(state, "Name", "PI")
     expect(state.get_by_role("alert")).to_contain_text("PI is a built-in constant")
+    commit_field(state, "Name", "sin")
+    expect(state.get_by_role("alert")).to_have_text("sin is a function")
     expect(page.get_by_test_id("state-phi")).to_be_visible()
     expect(page.get_by_test_id("base")).not_to_contain_text("unsaved changes")  # the draft is as loaded
 

@@ -154,12 +154,13 @@ const escaped = (text) => text.replace(/[.*+?^${}()|[\]\\]/g, "\\$&");
 const COMMENT = /\/\/[^\n]*|\/\*[\s\S]*?(?:\*\/|$)/g;
 
 /**
- * `code` with every whole identifier `from` (also in `mates.from`) made `to`; comments stay as
- * they are. `renameIdentifier("a' = -a + ab;", "a", "b")` is `"b' = -b + ab;"`.
+ * `code` with every whole identifier `from` (also in `mates.from`) made `to`; comments and calls
+ * of a function of that name stay as they are. `renameIdentifier("a' = -a + ab;", "a", "b")` is
+ * `"b' = -b + ab;"`.
  */
 export function renameIdentifier(code, from, to) {
   if (typeof code !== "string") return code;
-  const word = new RegExp(`(?<![A-Za-z0-9_])${escaped(from)}(?![A-Za-z0-9_])`, "g");
+  const word = new RegExp(`(?<![A-Za-z0-9_])${escaped(from)}(?![A-Za-z0-9_]|\\s*\\()`, "g");
   let out = "";
   let at = 0;
   for (const comment of code.matchAll(COMMENT)) {
