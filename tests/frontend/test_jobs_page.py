@@ -108,7 +108,7 @@ def test_a_check_of_a_model_with_an_error_shows_the_diagnostics(signed_in):
     expected = page.request.get(f"/api/models/{mid}/revisions/{revision}").json()["check"]["diagnostics"]
     errors = [d for d in expected if d["severity"] == "error"]
     assert errors
-    rows = page.get_by_test_id("job-diagnostic")
+    rows = page.get_by_test_id("diagnostic")
     expect(rows).to_have_count(len(expected))
     row = rows.and_(page.locator(f'[data-code="{errors[0]["code"]}"]')).first
     expect(row).to_contain_text(errors[0]["code"])
@@ -121,7 +121,7 @@ def test_a_check_of_a_model_with_an_error_shows_the_diagnostics(signed_in):
     start(page, "generate")
     expect(page.get_by_test_id("job-page")).to_have_attribute("data-state", "failed", timeout=JOB_MS)
     expect(page.get_by_test_id("job-error")).to_contain_text("does not pass the checker")
-    expect(page.get_by_test_id("job-diagnostic").first).to_contain_text(errors[0]["code"])
+    expect(page.get_by_test_id("diagnostic").first).to_contain_text(errors[0]["code"])
     assert "revision" not in job(page, int(page.url.rsplit("/", 1)[1]))["params"]
 
     # the revision before it, picked in the form, passes

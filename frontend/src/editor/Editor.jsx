@@ -2,7 +2,8 @@
 // live validation of every change, and saving as a new revision. The draft lives here and only
 // here changes; nothing but "Load head" (after asking) ever replaces it.
 import { useCallback, useEffect, useMemo, useRef, useState } from "react";
-import { DiagnosticList, ScheduleList, StatusLine } from "./CheckPanel.jsx";
+import { DiagnosticTable, ScheduleList } from "../check/Diagnostics.jsx";
+import { StatusLine } from "./CheckPanel.jsx";
 import * as edits from "./edits.js";
 import GraphView from "./GraphView.jsx";
 import { getModelJson } from "./json.js";
@@ -250,7 +251,7 @@ export default function Editor({ modelId }) {
           {!processor && !state && <p className="muted">Select a processor to edit its code, or a state.</p>}
           <section className="dd-panel">
             <h3>Diagnostics</h3>
-            <DiagnosticList
+            <DiagnosticTable
               diagnostics={diagnostics}
               onPick={(d) => {
                 if (d.processor) setSelection({ type: "processor", name: d.processor });
@@ -261,7 +262,11 @@ export default function Editor({ modelId }) {
           </section>
           <section className="dd-panel">
             <h3>Schedule</h3>
-            <ScheduleList schedule={check?.schedule} onPick={setSelection} />
+            <ScheduleList
+              schedule={check?.schedule}
+              onPick={setSelection}
+              empty="No schedule (the model has errors, or it is not checked yet)."
+            />
           </section>
           <StructurePanel
             draft={draft}

@@ -1,54 +1,6 @@
 // The checker's answer as a job carries it (check.json, or the result of a job whose model did
-// not pass): every diagnostic with its code and place, and the schedule.
-
-export function DiagnosticTable({ diagnostics }) {
-  if (!diagnostics?.length) return <p className="muted">No diagnostics.</p>;
-  return (
-    <table className="dd-job-diagnostics" data-testid="job-diagnostics">
-      <thead>
-        <tr>
-          <th>severity</th>
-          <th>code</th>
-          <th>message</th>
-          <th>where</th>
-          <th>line</th>
-        </tr>
-      </thead>
-      <tbody>
-        {diagnostics.map((d, i) => (
-          <tr key={i} className={`severity-${d.severity}`} data-testid="job-diagnostic" data-code={d.code}>
-            <td className={d.severity === "error" ? "error" : d.severity === "warning" ? "warning" : ""}>
-              {d.severity}
-            </td>
-            <td>
-              <code>{d.code}</code>
-            </td>
-            <td>{d.message}</td>
-            <td>{d.processor || d.state || ""}</td>
-            <td>{d.line ? `${d.line}:${d.column ?? ""}` : ""}</td>
-          </tr>
-        ))}
-      </tbody>
-    </table>
-  );
-}
-
-export function Schedule({ schedule }) {
-  if (!schedule?.length) return <p className="muted">No schedule (the model has errors).</p>;
-  return (
-    <ol className="dd-job-schedule" data-testid="job-schedule">
-      {schedule.map((entry) => (
-        <li key={entry.processor}>
-          {entry.processor}{" "}
-          <span className="muted">
-            {entry.kind}
-            {entry.level ? `, level ${entry.level}` : ""}
-          </span>
-        </li>
-      ))}
-    </ol>
-  );
-}
+// not pass): the verdict, every diagnostic with its code and place, and the schedule.
+import { DiagnosticTable, ScheduleList } from "../check/Diagnostics.jsx";
 
 /** A checker answer {ok, diagnostics, schedule}: verdict, diagnostics, schedule. */
 export function CheckAnswer({ answer }) {
@@ -65,7 +17,7 @@ export function CheckAnswer({ answer }) {
       {answer.schedule && (
         <>
           <h4>Schedule</h4>
-          <Schedule schedule={answer.schedule} />
+          <ScheduleList schedule={answer.schedule} />
         </>
       )}
     </div>
