@@ -3,11 +3,9 @@
 // job is created and described once the simulation starts.
 import { useEffect, useState } from "react";
 import { api } from "../api.js";
+import { CONTROLLERS, SCENARIOS } from "../jobs/params.js";
 import { go } from "../router.js";
 import "./dashboard.css";
-
-const SCENARIOS = ["penalty", "match-4v4"]; // the shipped ones (sim/scenarios/)
-const CONTROLLERS = ["python", "cpp"];
 
 export default function StartSimulation() {
   const [models, setModels] = useState(null);
