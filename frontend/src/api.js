@@ -23,18 +23,35 @@ export function describeError(body, status) {
   return `the service answered ${status}`;
 }
 
-/** JSON in, JSON out; a refusal or a broken connection is an ApiError with a readable message. */
-export function api(path, { method = "GET", body, signal } = {}) {
+// Model documents need the type of a number: the model format takes a parameter's type from its
+// value (`H: 2.0` is a float, `3` an int, docs/language.md), and JSON.parse turns 2.0 into 2, so
+// that saving a draft would make H an int and `1 / H` an integer division. Where the browser offers
+// the source text of parsed values and raw JSON (JSON.rawJSON, Chrome 114, Firefox 135), such
+// numbers are kept as raw JSON, which JSON.stringify writes back as it came; elsewhere they become
+// plain numbers. (editor/json.js reads and writes such values.)
+export const RAW_JSON = typeof JSON.rawJSON === "function";
+
+function keepFloats(_key, value, context) {
+  if (RAW_JSON && typeof value === "number" && Number.isInteger(value) && /[.eE]/.test(context?.source ?? "")) {
+    return JSON.rawJSON(context.source);
+  }
+  return value;
+}
+
+/** JSON in, JSON out; a refusal or a broken connection is an ApiError with a readable message.
+ * `keepFloats`: integral floats of the answer stay floats (for model documents, see above). */
+export function api(path, { method = "GET", body, signal, keepFloats: floats = false } = {}) {
   const json = body !== undefined && !(body instanceof FormData);
-  return request(path, {
+  const options = {
     method,
     headers: json ? { "Content-Type": "application/json" } : {},
     body: json ? JSON.stringify(body) : body,
     signal,
-  });
+  };
+  return request(path, options, floats ? keepFloats : undefined);
 }
 
-async function request(path, options) {
+async function request(path, options, reviver) {
   let response;
   try {
     response = await fetch(`/api${path}`, { credentials: "same-origin", ...options });
@@ -45,7 +62,7 @@ async function request(path, options) {
   const text = await response.text();
   let data = null;
   try {
-    data = text ? JSON.parse(text) : null;
+    data = text ? JSON.parse(text, reviver) : null;
   } catch {
     data = text;
   }

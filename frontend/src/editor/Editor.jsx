@@ -2,11 +2,11 @@
 // live validation of every change, and saving as a new revision. The draft lives here and only
 // here changes; nothing but "Load head" (after asking) ever replaces it.
 import { useCallback, useEffect, useMemo, useRef, useState } from "react";
+import { api } from "../api.js";
 import { DiagnosticTable, ScheduleList } from "../check/Diagnostics.jsx";
 import { StatusLine } from "./CheckPanel.jsx";
 import * as edits from "./edits.js";
 import GraphView from "./GraphView.jsx";
-import { getModelJson } from "./json.js";
 import { useLiveCheck } from "./live.js";
 import { nameProblem } from "./names.js";
 import ProcessorPanel from "./ProcessorPanel.jsx";
@@ -21,7 +21,7 @@ import "./editor.css";
 async function platformOf(document) {
   if (document.platform && typeof document.platform === "object") return document.platform;
   if (typeof document.platform !== "string") return null;
-  return (await getModelJson(`/platforms/${encodeURIComponent(document.platform)}`)).document;
+  return (await api(`/platforms/${encodeURIComponent(document.platform)}`, { keepFloats: true })).document;
 }
 
 function stateInfo(draft, platform, name) {
@@ -78,7 +78,7 @@ export default function Editor({ modelId }) {
     let cancelled = false;
     (async () => {
       try {
-        const detail = await getModelJson(`/models/${modelId}`);
+        const detail = await api(`/models/${modelId}`, { keepFloats: true });
         let found = null;
         try {
           found = await platformOf(detail.document);

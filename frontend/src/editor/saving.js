@@ -2,7 +2,6 @@
 // the branch it goes to, what was saved last (to tell unsaved changes), and a 409's head.
 import { useCallback, useState } from "react";
 import { api } from "../api.js";
-import { getModelJson } from "./json.js";
 
 const IDLE = { busy: false, notice: null, error: null, conflict: null };
 
@@ -49,7 +48,7 @@ export function useSaving(modelId, draftRef, replaceDraft) {
     const { head, branch: headBranch } = status.conflict;
     setStatus((s) => ({ ...s, busy: true, error: null }));
     try {
-      const revision = await getModelJson(`/models/${modelId}/revisions/${head.id}`);
+      const revision = await api(`/models/${modelId}/revisions/${head.id}`, { keepFloats: true });
       replaceDraft(revision.document);
       loaded(revision.id, revision.document, headBranch === defaultBranch ? null : headBranch);
       setStatus({ ...IDLE, notice: `loaded revision ${revision.id}` });

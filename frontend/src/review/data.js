@@ -1,8 +1,7 @@
 // What the review page loads from the service: the history, the two revisions compared and their
-// diff, and the comments and verdict of the head revision. Documents keep their floats (json.js).
+// diff, and the comments and verdict of the head revision. Documents keep their floats (api.js, keepFloats).
 import { useCallback, useEffect, useState } from "react";
 import { api } from "../api.js";
-import { getModelJson } from "../editor/json.js";
 
 const PAGE = 100;
 
@@ -45,7 +44,7 @@ export function useHistory(modelId, branch, reloadKey) {
 /** A revision with its document, or {missing} with the service's words when it has none of that id. */
 async function revision(modelId, id) {
   try {
-    return { revision: await getModelJson(`/models/${modelId}/revisions/${id}`) };
+    return { revision: await api(`/models/${modelId}/revisions/${id}`, { keepFloats: true }) };
   } catch (e) {
     if (e.status === 404) return { missing: { id, message: e.message } };
     throw e;
@@ -70,7 +69,7 @@ export function useComparison(modelId, picked, defaultHead) {
       if (baseId == null) return { head, first: true };
       const base = found.length === 2 ? found[0].revision : (await revision(modelId, baseId)).revision;
       if (!base) return { head, missing: [{ id: baseId, message: `the parent ${baseId} cannot be read` }] };
-      const diff = await getModelJson(`/models/${modelId}/diff?base=${base.id}&head=${head.id}`);
+      const diff = await api(`/models/${modelId}/diff?base=${base.id}&head=${head.id}`, { keepFloats: true });
       return { base, head, diff };
     })()
       .then((result) => !cancelled && setState({ loading: false, ...result }))
