@@ -2,7 +2,7 @@
 // queued job can be cancelled from here (POST /api/jobs/{id}/cancel).
 import { useState } from "react";
 import { api } from "../api.js";
-import { FINISHED } from "./job.js";
+import { FINISHED } from "../jobs/job.js";
 
 export default function JobStatus({ id, job }) {
   const [cancelError, setCancelError] = useState(null);

@@ -2,7 +2,7 @@
 // and a time plot of the states picked; the frame counter, simulated time, frames dropped, the end.
 import { useEffect } from "react";
 import { href } from "../router.js";
-import { FINISHED, jobOfRun, useJob } from "./job.js";
+import { FINISHED, jobOfRun, useJob } from "../jobs/job.js";
 import JobStatus from "./JobStatus.jsx";
 import RobotPanel from "./RobotPanel.jsx";
 import { useRunStream } from "./stream.js";

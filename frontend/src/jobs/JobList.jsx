@@ -2,7 +2,7 @@
 // seconds (jobs started elsewhere appear); a job that has not finished follows /ws/jobs/{id}.
 import { useEffect, useState } from "react";
 import { api } from "../api.js";
-import { FINISHED, useJob } from "../dashboard/job.js";
+import { FINISHED, useJob } from "./job.js";
 import { href } from "../router.js";
 import CancelButton from "./CancelButton.jsx";
 import { formatTime } from "./format.js";

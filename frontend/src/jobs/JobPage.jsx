@@ -2,7 +2,7 @@
 // (with the checker's diagnostics when the model did not pass), what it made, and its files.
 import { useEffect, useState } from "react";
 import { api } from "../api.js";
-import { FINISHED, useJob } from "../dashboard/job.js";
+import { FINISHED, useJob } from "./job.js";
 import { href } from "../router.js";
 import Artifacts from "./Artifacts.jsx";
 import CancelButton from "./CancelButton.jsx";

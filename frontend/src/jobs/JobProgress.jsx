@@ -1,5 +1,5 @@
 // A job's state, progress bar and message, as the list and the job's page show them.
-import { FINISHED } from "../dashboard/job.js";
+import { FINISHED } from "./job.js";
 import { percent } from "./format.js";
 
 export default function JobProgress({ job }) {
