@@ -30,3 +30,14 @@ def templates(package: str, autoescape=False) -> Environment:
         keep_trailing_newline=True,
         autoescape=autoescape,
     )
+
+
+def nest(flat: list[str], dims: tuple[int, ...], brackets: str) -> str:
+    """Literals of an array in row-major order, nested as `dims` with `brackets` ("[]" for Python,
+    "{}" for C++): nest(["1", "2", "3", "4"], (2, 2), "[]") == "[[1, 2], [3, 4]]"."""
+    open_, close = brackets
+    if len(dims) == 1:
+        return open_ + ", ".join(flat) + close
+    step = len(flat) // dims[0]
+    parts = (nest(flat[i * step : (i + 1) * step], dims[1:], brackets) for i in range(dims[0]))
+    return open_ + ", ".join(parts) + close

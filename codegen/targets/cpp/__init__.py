@@ -15,7 +15,7 @@ from codegen import ir
 from codegen.comment import comment_lines
 from codegen.document import StateClass
 from codegen.mangle import static_names
-from codegen.targets import GeneratedFile, templates
+from codegen.targets import GeneratedFile, nest, templates
 from codegen.targets.cpp.printer import CppPrinter, cpp_type, float_literal, literal, zero
 from codegen.targets.python.printer import ident, parameter_value
 
@@ -43,15 +43,8 @@ def _init_value(s: ir.State) -> str:
     if s.init is None:
         return zero(s.type)
     if isinstance(s.init, tuple):
-        return "{" + _nest([literal(c.value, s.type) for c in s.init], s.type.dims) + "}"
+        return "{" + nest([literal(c.value, s.type) for c in s.init], s.type.dims, "{}") + "}"
     return literal(s.init.value, s.type)
-
-
-def _nest(flat: list[str], dims: tuple[int, ...]) -> str:
-    if len(dims) == 1:
-        return "{" + ", ".join(flat) + "}"
-    step = len(flat) // dims[0]
-    return "{" + ", ".join(_nest(flat[i * step : (i + 1) * step], dims[1:]) for i in range(dims[0])) + "}"
 
 
 def model_files(program: ir.Program) -> list[GeneratedFile]:

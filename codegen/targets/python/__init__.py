@@ -20,7 +20,7 @@ from codegen import ir
 from codegen.comment import comment_lines
 from codegen.document import StateClass
 from codegen.mangle import static_names
-from codegen.targets import GeneratedFile, templates
+from codegen.targets import GeneratedFile, nest, templates
 from codegen.targets.python.printer import PythonPrinter, float_literal, ident, literal, parameter_value, zero
 from codegen.types import Type
 
@@ -44,15 +44,8 @@ def _init_value(s: ir.State) -> str:
         return zero(s.type)
     if isinstance(s.init, tuple):
         flat = [literal(c.value, s.type) for c in s.init]
-        return _nest(flat, s.type.dims)
+        return nest(flat, s.type.dims, "[]")
     return literal(s.init.value, s.type)
-
-
-def _nest(flat: list[str], dims: tuple[int, ...]) -> str:
-    if len(dims) == 1:
-        return "[" + ", ".join(flat) + "]"
-    step = len(flat) // dims[0]
-    return "[" + ", ".join(_nest(flat[i * step : (i + 1) * step], dims[1:]) for i in range(dims[0])) + "]"
 
 
 def _trace_item(attr: str, t: Type) -> str:
