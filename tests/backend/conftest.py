@@ -18,6 +18,7 @@ from pathlib import Path
 from urllib.parse import quote
 
 import pytest
+import yaml
 from argon2 import profiles
 from sqlalchemy import create_engine, text
 from starlette.exceptions import StarletteDeprecationWarning
@@ -222,3 +223,8 @@ def model(admin) -> dict:
 
 def examples_dir() -> Path:
     return REPO_ROOT / "examples"
+
+
+def example_document(name: str) -> dict:
+    """The document of a shipped example model (examples/NAME.yaml)."""
+    return yaml.safe_load((examples_dir() / f"{name}.yaml").read_text())

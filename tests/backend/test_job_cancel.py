@@ -8,12 +8,11 @@ import json
 import threading
 
 import pytest
-import yaml
 from websockets.exceptions import ConnectionClosed
 from websockets.sync.client import connect
 
 from backend.jobs.executor import DASK_TOPIC, DaskExecutor
-from tests.backend.conftest import examples_dir
+from tests.backend.conftest import example_document
 from tests.backend.live_server import LiveServer, token_for, wait_for
 
 ENDED = ("succeeded", "failed", "cancelled")
@@ -21,10 +20,6 @@ ENDED = ("succeeded", "failed", "cancelled")
 # cancel it in, and a cancelled run shows it stopped early by the frames it got to.
 LONG_RUN = {"scenario": "penalty", "seconds": 120.0, "seed": 1, "speed": 1.0}
 PENALTY_CYCLES = 2836
-
-
-def goalkeeper() -> dict:
-    return yaml.safe_load((examples_dir() / "goalkeeper.yaml").read_text())
 
 
 def bearer(token: str) -> dict[str, str]:
@@ -51,7 +46,7 @@ def owner(server, token):
 
 @pytest.fixture
 def model(owner) -> dict:
-    response = owner.post("/api/models", json={"name": "keeper", "document": goalkeeper()})
+    response = owner.post("/api/models", json={"name": "keeper", "document": example_document("goalkeeper")})
     assert response.status_code == 201, response.text
     return response.json()
 
@@ -223,7 +218,7 @@ def test_a_running_job_on_dask_stops_at_its_next_report(cluster, app, token, mon
     monkeypatch.setenv("DD_DASK_SCHEDULER", cluster.scheduler_address)
     with LiveServer(app) as server, server.client(token) as client:
         assert isinstance(app.state.jobs.executor, DaskExecutor)
-        model = client.post("/api/models", json={"document": goalkeeper()}).json()
+        model = client.post("/api/models", json={"document": example_document("goalkeeper")}).json()
         job = start(client, model, params={**LONG_RUN, "stream": False})
         reported_a_cycle(client, job["id"])
         assert client.post(f"/api/jobs/{job['id']}/cancel").status_code == 202

@@ -13,7 +13,6 @@ import zipfile
 from dataclasses import replace
 
 import pytest
-import yaml
 from websockets.exceptions import ConnectionClosed
 from websockets.sync.client import connect
 
@@ -26,14 +25,10 @@ from backend.jobs.service import STOPPED
 from backend.jobs.spec import RESTARTED
 from backend.models import Job
 from codegen.synthetic import synthetic_model
-from tests.backend.conftest import examples_dir
+from tests.backend.conftest import example_document
 from tests.backend.live_server import LiveServer, token_for, wait_for
 
 ORDER = {"queued": 0, "running": 1, "succeeded": 2, "failed": 2, "cancelled": 2}
-
-
-def goalkeeper() -> dict:
-    return yaml.safe_load((examples_dir() / "goalkeeper.yaml").read_text())
 
 
 @pytest.fixture
@@ -121,7 +116,7 @@ def test_check_job_runs_in_the_background_and_its_files_download(server, db, own
 
 
 def test_generate_job_stores_every_generated_file(server, owner):
-    model = create_model(owner, goalkeeper())
+    model = create_model(owner, example_document("goalkeeper"))
     job = owner.post(
         f"/api/models/{model['id']}/jobs", json={"kind": "generate", "params": {"targets": ["monitor"]}}
     )
@@ -137,7 +132,7 @@ def test_generate_job_stores_every_generated_file(server, owner):
 
 
 def test_a_model_with_errors_fails_its_generate_job_with_the_diagnostics(server, owner):
-    broken = goalkeeper()
+    broken = example_document("goalkeeper")
     broken["processors"][0]["code"] = "phi = atan2(;\n"
     model = create_model(owner, broken)
     job = owner.post(f"/api/models/{model['id']}/jobs", json={"kind": "generate"}).json()
@@ -160,7 +155,7 @@ def test_a_job_survives_its_client_going_away(server, db, owner):
 
 
 def test_roles_editor_creates_viewer_reads_others_see_nothing(server, db, owner):
-    model = create_model(owner, goalkeeper())
+    model = create_model(owner, example_document("goalkeeper"))
     tokens = {name: token_for(db, name) for name in ("eddie", "vera", "nobody")}
     for name, role in (("eddie", "editor"), ("vera", "viewer")):
         assert owner.put(f"/api/models/{model['id']}/members/{name}", json={"role": role}).status_code == 200
@@ -179,7 +174,7 @@ def test_roles_editor_creates_viewer_reads_others_see_nothing(server, db, owner)
 
 
 def test_bad_parameters_are_refused_naming_the_field(server, owner):
-    model = create_model(owner, goalkeeper())
+    model = create_model(owner, example_document("goalkeeper"))
     url = f"/api/models/{model['id']}/jobs"
     bad_target = owner.post(url, json={"kind": "generate", "params": {"targets": ["cobol"]}})
     assert bad_target.status_code == 422
@@ -232,7 +227,7 @@ def test_stopping_the_server_fails_the_jobs_it_was_running(app, db):
 
 
 def test_build_job_compiles_the_robot_program_and_the_library(server, owner):
-    model = create_model(owner, goalkeeper())
+    model = create_model(owner, example_document("goalkeeper"))
     job = owner.post(f"/api/models/{model['id']}/jobs", json={"kind": "build"}).json()
     done = finished(owner, job["id"])
     assert done["state"] == "succeeded", done
@@ -242,8 +237,8 @@ def test_build_job_compiles_the_robot_program_and_the_library(server, owner):
 
 
 def test_benchmark_job_compares_two_revisions_over_the_same_seeds(server, owner):
-    model = create_model(owner, goalkeeper())
-    slow = goalkeeper()
+    model = create_model(owner, example_document("goalkeeper"))
+    slow = example_document("goalkeeper")
     slow["parameters"]["K_U"] = 0.1  # a sluggish keeper
     saved = owner.post(
         f"/api/models/{model['id']}/revisions",
@@ -292,13 +287,13 @@ def test_a_worker_that_dies_fails_its_job_and_the_next_job_gets_a_new_one(server
         worker.kill()
     died = finished(owner, job["id"])
     assert died["state"] == "failed" and died["error"] == "the worker process running the job died"
-    small = create_model(owner, goalkeeper())
+    small = create_model(owner, example_document("goalkeeper"))
     again = owner.post(f"/api/models/{small['id']}/jobs", json={"kind": "check"}).json()
     assert finished(owner, again["id"])["state"] == "succeeded"
 
 
 def test_job_progress_is_only_for_readers(server, db, owner):
-    model = create_model(owner, goalkeeper())
+    model = create_model(owner, example_document("goalkeeper"))
     job = owner.post(f"/api/models/{model['id']}/jobs", json={"kind": "check"}).json()
     stranger = {"Authorization": f"Bearer {token_for(db, 'nobody')}"}
     url = f"{server.ws}/ws/jobs/{job['id']}"
@@ -310,7 +305,7 @@ def test_job_progress_is_only_for_readers(server, db, owner):
 
 def test_a_simulation_that_cannot_reach_its_monitoring_stream_fails_saying_so(server, owner, monkeypatch):
     monkeypatch.setenv("DD_PUBLIC_URL", "http://127.0.0.1:9")  # the discard port: nobody listens
-    model = create_model(owner, goalkeeper())
+    model = create_model(owner, example_document("goalkeeper"))
     params = {"scenario": "penalty", "seconds": 1.0}
     job = owner.post(f"/api/models/{model['id']}/jobs", json={"kind": "simulate", "params": params}).json()
     done = finished(owner, job["id"])
@@ -342,7 +337,7 @@ def test_a_job_over_its_time_limit_is_stopped_and_fails_naming_the_limit(setting
     app = create_app(replace(settings, job_limits=JobLimits(kinds={"simulate": 0.2})), database=db)
     token = token_for(db, "olga")
     with LiveServer(app) as server, server.client(token) as owner:
-        model = create_model(owner, goalkeeper())
+        model = create_model(owner, example_document("goalkeeper"))
         # The whole penalty suite (2,836 cycles), as fast as it goes: far more than 0.2 s.
         params = {"scenario": "penalty", "seed": 1, "stream": False}
         job = owner.post(

@@ -1,6 +1,13 @@
 """Small model documents for the checker tests: one valid model, and ways to break it."""
 
 import copy
+from pathlib import Path
+
+import yaml
+
+from codegen.check import check_document
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 
 def base() -> dict:
@@ -85,3 +92,20 @@ def add_filter(name: str, reads: list, writes: list, code: str, state_names=()):
         )
 
     return mutate
+
+
+def example(name: str) -> dict:
+    """The document of a shipped example model (examples/NAME.yaml)."""
+    return yaml.safe_load((EXAMPLES / f"{name}.yaml").read_text())
+
+
+def checked(doc: dict):
+    """The checked program (IR) of a document that must pass the checker, next to the examples."""
+    result = check_document(doc, base_dir=EXAMPLES)
+    assert result.ok, [str(d) for d in result.diagnostics]
+    return result.program
+
+
+def example_program(name: str):
+    """The checked program of a shipped example model."""
+    return checked(example(name))

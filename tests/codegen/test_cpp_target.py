@@ -13,7 +13,6 @@ import time
 from pathlib import Path
 
 import pytest
-import yaml
 
 from codegen import __version__
 from codegen.check import check_document
@@ -22,20 +21,13 @@ from codegen.cpp_controller import load_cpp_controller
 from codegen.targets import cpp, protocol
 from codegen.targets.python import load_controller
 from codegen.verify import Stimulus, same
-from tests.codegen.models import base, processor
+from tests.codegen.models import base, example_program, processor
 
 REPO = Path(__file__).resolve().parents[2]
 
 
-def goalkeeper():
-    path = REPO / "examples" / "goalkeeper.yaml"
-    result = check_document(yaml.safe_load(path.read_text()), base_dir=path.parent)
-    assert result.ok
-    return result.program
-
-
 def test_files_headers_and_traceability():
-    prog = goalkeeper()
+    prog = example_program("goalkeeper")
     files = {f.path: f.content for f in cpp.render(prog)}
     expected = {"goalkeeper.hpp", "goalkeeper.cpp", "goalkeeper_capi.cpp", "ddrt.hpp", "platform.hpp"}
     expected |= {"platform_sim.cpp", "main.cpp", "CMakeLists.txt", "platform_ext.hpp"}
@@ -51,7 +43,7 @@ def test_files_headers_and_traceability():
 
 
 def test_library_and_program_compile_with_warnings_as_errors():
-    prog = goalkeeper()
+    prog = example_program("goalkeeper")
     assert build_library(prog).path.exists()
     assert build_program(prog).path.exists()  # main.cpp, platform_sim.cpp, the model, protocol.hpp
 
@@ -59,7 +51,7 @@ def test_library_and_program_compile_with_warnings_as_errors():
 @pytest.mark.skipif(shutil.which("cmake") is None, reason="cmake is not installed")
 @pytest.mark.slow
 def test_cmake_builds_it(tmp_path):
-    prog = goalkeeper()
+    prog = example_program("goalkeeper")
     for f in cpp.render(prog) + protocol.render(prog):
         (tmp_path / f.path).write_text(f.content)
     build = tmp_path / "build"
@@ -71,7 +63,7 @@ def test_cmake_builds_it(tmp_path):
 
 
 def test_ctypes_wrapper_has_the_python_api():
-    prog = goalkeeper()
+    prog = example_program("goalkeeper")
     py, cc = load_controller(prog)({"H": 2.5}), load_cpp_controller(prog)({"H": 2.5})
     assert py.MONITOR == cc.MONITOR and py.TRACE_SIZE == cc.TRACE_SIZE
     assert py.params == cc.params
@@ -145,7 +137,7 @@ class FakeSim:
 
 @pytest.mark.slow
 def test_robot_program_in_lock_step_with_monitoring():
-    prog = goalkeeper()
+    prog = example_program("goalkeeper")
     exe = build_program(prog).path
     sim, mon = _listener(), _listener()
     closing = [sim, mon]
@@ -296,7 +288,7 @@ def test_fixed_period_loop_sleeps_to_deadlines_and_counts_overruns(tmp_path):
     from codegen.compile import FLAGS, WARNINGS, run_compiler
     from codegen.targets.cpp.printer import cpp_type
 
-    prog = goalkeeper()
+    prog = example_program("goalkeeper")
     for f in cpp.render(prog) + protocol.render(prog):
         (tmp_path / f.path).write_text(f.content)
     reads = "\n".join(
@@ -336,7 +328,7 @@ def test_fixed_period_loop_sleeps_to_deadlines_and_counts_overruns(tmp_path):
 def test_c_abi_by_name_and_index():
     import ctypes
 
-    prog = goalkeeper()
+    prog = example_program("goalkeeper")
     cls = load_cpp_controller(prog)
     lib = cls._lib
     h = lib.ddc_create()

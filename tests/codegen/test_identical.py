@@ -24,17 +24,11 @@ from codegen.compile import CompileError, build_library
 from codegen.cpp_controller import load_cpp_controller
 from codegen.targets.python import load_controller
 from codegen.verify import compare, same, verify
+from tests.codegen.models import example_program
 from tests.codegen.random_models import models
 
 REPO = Path(__file__).resolve().parents[2]
 EXAMPLES = ["goalkeeper", "field_player"]
-
-
-def program_of(name: str):
-    path = REPO / "examples" / f"{name}.yaml"
-    result = check_document(yaml.safe_load(path.read_text()), base_dir=path.parent)
-    assert result.ok, [str(d) for d in result.diagnostics]
-    return result.program
 
 
 def describe(report) -> str:
@@ -47,7 +41,7 @@ def describe(report) -> str:
 def test_examples_identical_for_10000_cycles(name):
     if not (REPO / "examples" / f"{name}.yaml").exists():
         pytest.skip(f"examples/{name}.yaml is not there yet")
-    program = program_of(name)
+    program = example_program(name)
     report = verify(program, cycles=10_000, seed=20260)
     assert report.cycles == 10_000
     assert report.ok, describe(report)
@@ -55,7 +49,7 @@ def test_examples_identical_for_10000_cycles(name):
 
 def test_a_different_program_is_caught():
     """The comparison can fail: the goalkeeper with another gain differs from the original."""
-    program = program_of("goalkeeper")
+    program = example_program("goalkeeper")
     python = load_controller(program)()
     cpp = load_cpp_controller(program)({"H": 2.0000000000000004})  # one ulp away
     report = compare(program, python, cpp, cycles=200, seed=3)
@@ -84,7 +78,7 @@ def _c(name, *args):
 
 def test_python_helpers_are_the_c_library():
     """The generated module's math helpers give libm's doubles, where Python's math would raise."""
-    program = program_of("goalkeeper")
+    program = example_program("goalkeeper")
     module = sys.modules[load_controller(program).__module__]
     for name in ["sin", "cos", "tan", "asin", "acos", "atan", "sinh", "cosh", "tanh", "exp", "log"]:
         for x in SPECIALS:
@@ -105,7 +99,7 @@ def test_python_helpers_are_the_c_library():
 
 
 def test_int_helpers_follow_c():
-    module = sys.modules[load_controller(program_of("goalkeeper")).__module__]
+    module = sys.modules[load_controller(example_program("goalkeeper")).__module__]
     imin, imax = -(2**31), 2**31 - 1
     cases = [(7, 2, 3, 1), (-7, 2, -3, -1), (7, -2, -3, 1), (-7, -2, 3, -1), (5, 0, 0, 0)]
     cases += [(imin, -1, imin, 0), (imin, 1, imin, 0), (imax, -1, -imax, 0), (0, -3, 0, 0)]

@@ -7,8 +7,8 @@ from pathlib import Path
 
 import yaml
 
-from codegen.check import check_document
 from codegen.targets.monitor import FORMAT, FORMAT_VERSION, render
+from tests.codegen.models import checked, example, example_program
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -38,16 +38,6 @@ processors:
 """
 
 
-def program_of(doc: dict):
-    result = check_document(doc, base_dir=REPO / "examples")
-    assert result.ok, [str(d) for d in result.diagnostics]
-    return result.program
-
-
-def goalkeeper():
-    return program_of(yaml.safe_load((REPO / "examples" / "goalkeeper.yaml").read_text()))
-
-
 def monitor_of(program) -> dict:
     files = render(program)
     assert [f.path for f in files] == ["monitor.json"]
@@ -55,7 +45,7 @@ def monitor_of(program) -> dict:
 
 
 def test_offsets_are_contiguous_and_match_the_trace_layout():
-    for program in (goalkeeper(), program_of(yaml.safe_load(ARRAYS))):
+    for program in (example_program("goalkeeper"), checked(yaml.safe_load(ARRAYS))):
         monitor = monitor_of(program)
         slots = program.trace_layout()
         states = monitor["states"]
@@ -72,7 +62,7 @@ def test_offsets_are_contiguous_and_match_the_trace_layout():
 
 
 def test_every_traceable_state_is_described():
-    program = goalkeeper()
+    program = example_program("goalkeeper")
     monitor = monitor_of(program)
     by_name = {s["name"]: s for s in monitor["states"]}
     assert set(by_name) == {s.name for s in program.states} | {"goalie.mode"}
@@ -100,7 +90,7 @@ def test_every_traceable_state_is_described():
 
 
 def test_header_names_model_revision_cycle_and_format():
-    program = goalkeeper()
+    program = example_program("goalkeeper")
     monitor = monitor_of(program)
     assert monitor["format"] == FORMAT == "dd-designer.monitor"
     assert monitor["format_version"] == FORMAT_VERSION == 1
@@ -109,20 +99,20 @@ def test_header_names_model_revision_cycle_and_format():
 
 
 def test_the_layout_hash_changes_with_the_trace_layout_only():
-    doc = yaml.safe_load((REPO / "examples" / "goalkeeper.yaml").read_text())
-    base = monitor_of(program_of(doc))["layout_hash"]
+    doc = example("goalkeeper")
+    base = monitor_of(checked(doc))["layout_hash"]
     assert len(base) == 16
     doc["parameters"]["GAMMA"] = 0.3
     doc["states"][0]["doc"] = "changed"
-    assert monitor_of(program_of(doc))["layout_hash"] == base
+    assert monitor_of(checked(doc))["layout_hash"] == base
     doc["states"].append({"name": "extra", "class": "sensor_var"})
     doc["processors"][0]["writes"].append("extra")
     doc["processors"][0]["code"] += "extra = 1.0;\n"
-    assert monitor_of(program_of(doc))["layout_hash"] != base
+    assert monitor_of(checked(doc))["layout_hash"] != base
 
 
 def test_arrays_statics_and_infinities():
-    program = program_of(yaml.safe_load(ARRAYS))
+    program = checked(yaml.safe_load(ARRAYS))
     text = render(program)[0].content
     monitor = json.loads(text)  # strict JSON: no Infinity literal
     assert "Infinity" not in text
@@ -145,7 +135,7 @@ def test_monitor_json_agrees_with_the_python_controllers_monitor_table():
     # The simulator decodes traces with the controller's MONITOR, the dashboard with monitor.json.
     from codegen.targets.python import monitor_table
 
-    for program in (goalkeeper(), program_of(yaml.safe_load(ARRAYS))):
+    for program in (example_program("goalkeeper"), checked(yaml.safe_load(ARRAYS))):
         ours = monitor_of(program)["states"]
         theirs = monitor_table(program)
         assert len(ours) == len(theirs)

@@ -18,10 +18,10 @@ import yaml
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from codegen.check import check_document
 from codegen.mangle import mangle
 from codegen.targets.protocol import layout, render
 from codegen.targets.protocol.layout import HEADER_SIZE, cpp_members, version_of
+from tests.codegen.models import checked, example
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -51,26 +51,16 @@ processors:
 """
 
 
-def goalkeeper_doc() -> dict:
-    return yaml.safe_load((REPO / "examples" / "goalkeeper.yaml").read_text())
-
-
-def program_of(doc: dict):
-    result = check_document(doc, base_dir=REPO / "examples")
-    assert result.ok, [str(d) for d in result.diagnostics]
-    return result.program
-
-
 def no_public_doc() -> dict:
-    doc = goalkeeper_doc()
+    doc = example("goalkeeper")
     for s in doc["states"]:
         s.pop("public", None)
     return doc
 
 
 MODELS = {
-    "goalkeeper": goalkeeper_doc,
-    "field_player": lambda: yaml.safe_load((REPO / "examples" / "field_player.yaml").read_text()),
+    "goalkeeper": lambda: example("goalkeeper"),
+    "field_player": lambda: example("field_player"),
     "mixed": lambda: yaml.safe_load(MIXED),
     "no_public": no_public_doc,
 }
@@ -79,7 +69,7 @@ MODELS = {
 @pytest.fixture(scope="module", params=sorted(MODELS))
 def generated(request, tmp_path_factory) -> Path:
     out = tmp_path_factory.mktemp(f"protocol-{request.param}")
-    for f in render(program_of(MODELS[request.param]())):
+    for f in render(checked(MODELS[request.param]())):
         (out / f.path).write_text(f.content)
     return out
 
@@ -123,7 +113,7 @@ def test_python_codec_gives_the_vector_bytes(generated: Path):
 
 
 def test_layout_is_header_then_fields_in_public_order():
-    program = program_of(yaml.safe_load(MIXED))
+    program = checked(yaml.safe_load(MIXED))
     lay = layout(program)
     assert [f.name for f in lay.fields] == ["seen", "hits", "dist", "cycle", "new"]
     assert [(f.offset, f.size) for f in lay.fields] == [(16, 1), (17, 4), (21, 8), (29, 8), (37, 4)]
@@ -141,7 +131,7 @@ def test_cpp_members_are_mangled_like_every_target_and_never_collide():
 
 
 def test_a_model_without_public_states_has_a_header_only_protocol():
-    codec = _codec_from(program_of(no_public_doc()))
+    codec = _codec_from(checked(no_public_doc()))
     assert codec.FIELDS == ()
     assert codec.SIZE == HEADER_SIZE == 16
     assert codec.decode(codec.encode(3, 99, {})) == (3, 99, {})
@@ -171,7 +161,7 @@ def test_decode_rejects_other_messages_with_a_clear_error(generated: Path):
 
 
 def test_encode_rejects_values_that_do_not_fit():
-    program = program_of(yaml.safe_load(MIXED))
+    program = checked(yaml.safe_load(MIXED))
     codec = _codec_from(program)
     ok = {"seen": True, "hits": 3, "dist": 1.5, "cycle": 2.0, "new": 4}
     assert codec.decode(codec.encode(1, 2, {**ok, "extra": "ignored"}))[2] == ok
@@ -230,7 +220,7 @@ def _codec_from(program):
     cyc=st.floats(allow_nan=False),
 )
 def test_python_codec_round_trips_and_agrees_with_the_reference(robot_id, cycle, seen, hits, new, dist, cyc):
-    program = program_of(yaml.safe_load(MIXED))
+    program = checked(yaml.safe_load(MIXED))
     codec = _codec_from(program)
     values = {"seen": seen, "hits": hits, "dist": dist, "cycle": cyc, "new": new}
     data = codec.encode(robot_id, cycle, values)
@@ -241,7 +231,7 @@ def test_python_codec_round_trips_and_agrees_with_the_reference(robot_id, cycle,
 
 
 def test_nan_and_infinities_travel_as_doubles():
-    program = program_of(yaml.safe_load(MIXED))
+    program = checked(yaml.safe_load(MIXED))
     codec = _codec_from(program)
     values = {"seen": False, "hits": 0, "dist": math.inf, "cycle": math.nan, "new": 0}
     back = codec.decode(codec.encode(0, 0, values))[2]
@@ -252,13 +242,13 @@ def test_nan_and_infinities_travel_as_doubles():
 
 
 def test_version_changes_with_the_public_layout_and_only_with_it():
-    base = goalkeeper_doc()
-    v0 = layout(program_of(base)).version
+    base = example("goalkeeper")
+    v0 = layout(checked(base)).version
 
     def version_after(change) -> int:
         doc = copy.deepcopy(base)
         change(doc)
-        return layout(program_of(doc)).version
+        return layout(checked(doc)).version
 
     def state(doc, name):
         return next(s for s in doc["states"] if s["name"] == name)
@@ -425,7 +415,7 @@ def test_cpp_codec_gives_the_vector_bytes(generated: Path):
 def test_the_version_is_computed_as_docs_generated_files_says():
     import hashlib
 
-    program = program_of(yaml.safe_load(MIXED))
+    program = checked(yaml.safe_load(MIXED))
     text = "dd-team-protocol/1\n" + "".join(f"{s.name}:{s.type.base}\n" for s in program.public)
     expected = int.from_bytes(hashlib.sha256(text.encode("utf-8")).digest()[:4], "little")
     assert layout(program).version == expected

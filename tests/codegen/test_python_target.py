@@ -6,23 +6,15 @@ import math
 from pathlib import Path
 
 import pytest
-import yaml
 
 from codegen import __version__, ir
 from codegen.check import check_document
 from codegen.targets.python import load_controller, render
 from codegen.targets.python.printer import PythonPrinter
 from codegen.types import FLOAT, INT, Type
-from tests.codegen.models import base, processor
+from tests.codegen.models import base, example_program, processor
 
 REPO = Path(__file__).resolve().parents[2]
-
-
-def goalkeeper():
-    path = REPO / "examples" / "goalkeeper.yaml"
-    result = check_document(yaml.safe_load(path.read_text()), base_dir=path.parent)
-    assert result.ok
-    return result.program
 
 
 def program(doc):
@@ -35,7 +27,7 @@ def program(doc):
 
 
 def expr(e: ir.Expr) -> str:
-    return PythonPrinter(goalkeeper(), {}).expr(e)
+    return PythonPrinter(example_program("goalkeeper"), {}).expr(e)
 
 
 def ref(name, t=FLOAT, kind=ir.RefKind.LOCAL):
@@ -71,7 +63,7 @@ def test_keyword_names_are_mangled():
 
 
 def test_header_names_model_revision_and_version_and_points_to_lines():
-    prog = goalkeeper()
+    prog = example_program("goalkeeper")
     for f in render(prog):
         head = "\n".join(f.content.splitlines()[:6])
         assert "goalkeeper" in head and prog.revision in head and __version__ in head, f.path
@@ -80,7 +72,7 @@ def test_header_names_model_revision_and_version_and_points_to_lines():
 
 
 def test_controller_api_on_the_goalkeeper():
-    prog = goalkeeper()
+    prog = example_program("goalkeeper")
     Controller = load_controller(prog)
     assert load_controller(prog) is Controller  # imported once
     c = Controller({"H": 3.0})
