@@ -10,7 +10,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
-from lark import Lark, Token, Transformer
+from lark import Lark, Token, Transformer, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from codegen.diagnostics import Diagnostic, error
@@ -53,123 +53,119 @@ class _TooDeep(Exception):
         self.node = node
 
 
-def _pos(item) -> dict:
-    if isinstance(item, Token):
-        return {"line": item.line, "column": item.column}
+def _pos(item: Token | ast.Node) -> dict:
+    """Where a token or a node starts, as the keyword arguments of a node."""
     return {"line": item.line, "column": item.column}
 
 
+def _nested(node: ast.Node, *children) -> ast.Node:
+    """Sets the depth of a node over its child nodes (None and tokens are no nodes) and bounds it."""
+    node.depth = 1 + max((c.depth for c in children if isinstance(c, ast.Node)), default=0)
+    if node.depth > MAX_DEPTH:
+        raise _TooDeep(node)
+    return node
+
+
+@v_args(inline=True)
 class _Builder(Transformer):
     """Lark callbacks: each rule alias of grammar.lark becomes one syntax tree node."""
 
-    def _node(self, node, *children):
-        node.depth = 1 + max((c.depth for c in children if isinstance(c, ast.Node)), default=0)
-        if node.depth > MAX_DEPTH:
-            raise _TooDeep(node)
-        return node
-
     # expressions
-    def float_lit(self, c):
-        return ast.Number(float(c[0]), str(c[0]), **_pos(c[0]))
+    def float_lit(self, token):
+        return ast.Number(float(token), str(token), **_pos(token))
 
-    def int_lit(self, c):
-        return ast.Number(int(c[0]), str(c[0]), **_pos(c[0]))
+    def int_lit(self, token):
+        return ast.Number(int(token), str(token), **_pos(token))
 
-    def true_lit(self, c):
-        return ast.Bool(True, **_pos(c[0]))
+    def true_lit(self, token):
+        return ast.Bool(True, **_pos(token))
 
-    def false_lit(self, c):
-        return ast.Bool(False, **_pos(c[0]))
+    def false_lit(self, token):
+        return ast.Bool(False, **_pos(token))
 
-    def name(self, c):
-        return ast.Name(str(c[0]), **_pos(c[0]))
+    def name(self, token):
+        return ast.Name(str(token), **_pos(token))
 
-    def mates(self, c):
-        return ast.Mates(str(c[1]), **_pos(c[0]))
+    def mates(self, keyword, name):
+        return ast.Mates(str(name), **_pos(keyword))
 
-    def index(self, c):
-        return self._node(ast.Index(c[0], c[1], **_pos(c[0])), c[0], c[1])
+    def index(self, base, index):
+        return _nested(ast.Index(base, index, **_pos(base)), base, index)
 
-    def call(self, c):
-        args = [a for a in c[1:] if a is not None]
-        return self._node(ast.Call(str(c[0]), args, **_pos(c[0])), *args)
+    def call(self, func, *args):
+        args = [a for a in args if a is not None]  # `f()` leaves one placeholder
+        return _nested(ast.Call(str(func), args, **_pos(func)), *args)
 
-    def unop(self, c):
-        return self._node(ast.Unary(str(c[0]), c[1], **_pos(c[0])), c[1])
+    def unop(self, op, operand):
+        return _nested(ast.Unary(str(op), operand, **_pos(op)), operand)
 
-    def binop(self, c):
-        return self._node(ast.Binary(str(c[1]), c[0], c[2], **_pos(c[0])), c[0], c[2])
+    def binop(self, left, op, right):
+        return _nested(ast.Binary(str(op), left, right, **_pos(left)), left, right)
 
-    def cond(self, c):
-        return self._node(ast.Conditional(c[0], c[1], c[2], **_pos(c[0])), *c)
+    def cond(self, cond, then, otherwise):
+        return _nested(ast.Conditional(cond, then, otherwise, **_pos(cond)), cond, then, otherwise)
 
     # statements
-    def basetype(self, c):
-        return c[0]
+    def basetype(self, token):
+        return token
 
-    def dims(self, c):
-        return tuple(int(t) for t in c)
+    def dims(self, *sizes):
+        return tuple(int(t) for t in sizes)
 
-    def decl(self, c):
-        static = isinstance(c[0], Token) and c[0].type == "STATIC"
-        rest = c[1:] if static else c
-        base, dims, name = rest[0], rest[1], rest[2]
-        init = rest[3] if len(rest) > 3 else None
-        node = ast.Decl(static, str(base), dims, str(name), init, **_pos(c[0]))
-        return self._node(node, init)
+    def decl(self, static, base, dims, name, init):
+        node = ast.Decl(static is not None, str(base), dims, str(name), init, **_pos(static or base))
+        return _nested(node, init)
 
-    def lvalue(self, c):
-        return self._node(ast.LValue(str(c[0]), list(c[1:]), **_pos(c[0])), *c[1:])
+    def lvalue(self, name, *indices):
+        return _nested(ast.LValue(str(name), list(indices), **_pos(name)), *indices)
 
-    def assign(self, c):
-        return self._node(ast.Assign(c[0], str(c[1]), c[2], **_pos(c[0])), c[0], c[2])
+    def assign(self, target, op, value):
+        return _nested(ast.Assign(target, str(op), value, **_pos(target)), target, value)
 
-    def deriv(self, c):
-        return self._node(ast.Derivative(c[0], c[1], **_pos(c[0])), c[0], c[1])
+    def deriv(self, target, value):
+        return _nested(ast.Derivative(target, value, **_pos(target)), target, value)
 
-    def if_then(self, c):
-        return self._node(ast.If(c[0], c[1], None, **_pos(c[0])), c[0], c[1])
+    def if_then(self, cond, then):
+        return _nested(ast.If(cond, then, None, **_pos(cond)), cond, then)
 
-    def if_else(self, c):
-        return self._node(ast.If(c[0], c[1], c[2], **_pos(c[0])), *c)
+    def if_else(self, cond, then, otherwise):
+        return _nested(ast.If(cond, then, otherwise, **_pos(cond)), cond, then, otherwise)
 
-    def for_init(self, c):
-        declares = len(c) == 3
-        name, start = (c[1], c[2]) if declares else (c[0], c[1])
-        return (declares, name, start)
+    def for_init(self, base, name, start):
+        return (base is not None, name, start)
 
-    def step_incdec(self, c):
-        return (c[0], str(c[1]), None)
+    def step_incdec(self, name, op):
+        return (name, str(op), None)
 
-    def step_by(self, c):
-        return (c[0], str(c[1]), c[2])
+    def step_by(self, name, op, step):
+        return (name, str(op), step)
 
-    def for_stmt(self, c):
-        (declares, var, start), cond, (step_var, step_op, step), body = c
-        node = ast.For(declares, str(var), start, cond, str(step_var), step_op, step, body, **_pos(var))
-        return self._node(node, start, cond, step, body)
+    def for_stmt(self, init, cond, step, body):
+        (declares, var, start), (step_var, step_op, step_by) = init, step
+        node = ast.For(declares, str(var), start, cond, str(step_var), step_op, step_by, body, **_pos(var))
+        return _nested(node, start, cond, step_by, body)
 
-    def while_bounded(self, c):
-        return self._node(ast.While(c[0], c[2], c[3], **_pos(c[0])), c[0], c[2], c[3])
+    def while_bounded(self, cond, keyword, bound, body):
+        return _nested(ast.While(cond, bound, body, **_pos(cond)), cond, bound, body)
 
-    def while_unbounded(self, c):
-        return self._node(ast.While(c[0], None, c[1], **_pos(c[0])), c[0], c[1])
+    def while_unbounded(self, cond, body):
+        return _nested(ast.While(cond, None, body, **_pos(cond)), cond, body)
 
-    def break_stmt(self, c):
-        return ast.Break(**_pos(c[0]))
+    def break_stmt(self, keyword):
+        return ast.Break(**_pos(keyword))
 
-    def continue_stmt(self, c):
-        return ast.Continue(**_pos(c[0]))
+    def continue_stmt(self, keyword):
+        return ast.Continue(**_pos(keyword))
 
-    def block(self, c):
-        line, column = (c[0].line, c[0].column) if c else (0, 0)
-        return self._node(ast.Block(list(c), line=line, column=column), *c)
+    def block(self, *stmts):
+        line, column = (stmts[0].line, stmts[0].column) if stmts else (0, 0)
+        return _nested(ast.Block(list(stmts), line=line, column=column), *stmts)
 
-    def empty(self, c):
+    def empty(self):
         return ast.Block([], line=0, column=0)
 
-    def program(self, c):
-        return ast.Program(list(c), line=1, column=1)
+    def program(self, *stmts):
+        return ast.Program(list(stmts), line=1, column=1)
 
 
 _GRAMMAR = (Path(__file__).parent / "grammar.lark").read_text()
