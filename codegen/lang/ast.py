@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+MAX_DEPTH = 150  # nesting of expressions and statements; later passes recurse over the tree
+
 
 @dataclass(slots=True)
 class Node:

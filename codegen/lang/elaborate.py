@@ -70,6 +70,7 @@ class Elaborator:
         self.processor = processor
         self.out = Elaboration()
         self.scopes: list[dict[str, _Var]] = [{}]
+        self.visible: dict[str, _Var] = {}  # the innermost binding of each name in self.scopes
         self.loop_depth = 0
 
     # --- diagnostics -------------------------------------------------------------------------
@@ -96,10 +97,24 @@ class Elaborator:
     # --- names -------------------------------------------------------------------------------
 
     def _lookup_var(self, name: str) -> _Var | None:
-        for scope in reversed(self.scopes):
-            if name in scope:
-                return scope[name]
-        return None
+        return self.visible.get(name)
+
+    def _open_scope(self, bindings: dict[str, _Var]) -> None:
+        self.scopes.append(bindings)
+        self.visible.update(bindings)
+
+    def _bind(self, name: str, var: _Var) -> None:
+        self.scopes[-1][name] = var
+        self.visible[name] = var
+
+    def _close_scope(self) -> None:
+        for name in self.scopes.pop():
+            # Only a loop variable can hide an outer local (E132 stops the other declarations).
+            outer = next((scope[name] for scope in reversed(self.scopes) if name in scope), None)
+            if outer is None:
+                del self.visible[name]
+            else:
+                self.visible[name] = outer
 
     def _reference(self, node: ast.Name) -> ir.Expr:
         name = node.id
@@ -152,8 +167,7 @@ class Elaborator:
     # --- expressions -------------------------------------------------------------------------
 
     def expr(self, node: ast.Node) -> ir.Expr:
-        method = getattr(self, "_expr_" + type(node).__name__)
-        return method(node)
+        return _EXPRESSIONS[type(node)](self, node)
 
     def _expr_Number(self, node: ast.Number) -> ir.Expr:
         if isinstance(node.value, int):
@@ -329,17 +343,17 @@ class Elaborator:
         return self.out
 
     def block(self, node: ast.Node) -> tuple[ir.Stmt, ...]:
-        self.scopes.append({})
+        self._open_scope({})
         try:
             if isinstance(node, ast.Block):
                 return tuple(s for child in node.body for s in self.stmt(child))
             return tuple(self.stmt(node))
         finally:
-            self.scopes.pop()
+            self._close_scope()
 
     def stmt(self, node: ast.Node) -> list[ir.Stmt]:
         try:
-            return getattr(self, "_stmt_" + type(node).__name__)(node)
+            return _STATEMENTS[type(node)](self, node)
         except _Invalid:
             return []
 
@@ -353,7 +367,7 @@ class Elaborator:
             self._fail(
                 "E132", f"local {name!r} would hide the state, parameter or constant of that name", node
             )
-        self.scopes[-1][name] = var
+        self._bind(name, var)
 
     def _static(self, node: ast.Decl) -> None:
         try:
@@ -522,13 +536,13 @@ class Elaborator:
         trips = max(0, -(-span // abs(step)))
         if trips > MAX_TRIPS:
             self._fail("E139", f"this for loop runs {trips:,} times; the limit is {MAX_TRIPS:,}", node)
-        self.scopes.append({node.var: _Var(RefKind.LOCAL, INT, loop=True)})
+        self._open_scope({node.var: _Var(RefKind.LOCAL, INT, loop=True)})
         self.loop_depth += 1
         try:
             body = self.block(node.body)
         finally:
             self.loop_depth -= 1
-            self.scopes.pop()
+            self._close_scope()
         return [ir.For(node.line, node.var, start, stop, step, inclusive, trips, body)]
 
     def _stmt_While(self, node: ast.While) -> list[ir.Stmt]:
@@ -558,6 +572,11 @@ class Elaborator:
         if not self.loop_depth:
             self._fail("E160", "continue outside a loop", node)
         return [ir.Continue(node.line)]
+
+
+# The method for each kind of node, looked up by the node's class (`_expr_Binary` for ast.Binary).
+_EXPRESSIONS = {getattr(ast, n[6:]): f for n, f in vars(Elaborator).items() if n.startswith("_expr_")}
+_STATEMENTS = {getattr(ast, n[6:]): f for n, f in vars(Elaborator).items() if n.startswith("_stmt_")}
 
 
 def _literal_type(value) -> Type:

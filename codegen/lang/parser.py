@@ -1,7 +1,8 @@
-"""Parsing processor bodies into syntax trees (lark, LALR), with positioned diagnostics.
+"""Parsing processor bodies into syntax trees, with positioned diagnostics.
 
-The tree is built by callbacks during the parse, so no pass over lark's own tree is needed;
-parses are cached by code text, so a re-check after one edit parses one body again.
+The grammar is grammar.lark (lark, LALR); its tree is built by callbacks during the parse, so no
+pass over lark's own tree is needed. Well-formed code is read by descent.py, which builds the
+same trees faster. Parses are cached by code text, so a re-check after one edit parses one body.
 """
 
 from __future__ import annotations
@@ -14,10 +15,10 @@ from lark import Lark, Token, Transformer, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from codegen.diagnostics import Diagnostic, error
-from codegen.lang import ast
+from codegen.lang import ast, descent
+from codegen.lang.ast import MAX_DEPTH
 
 MAX_CODE_CHARS = 65536
-MAX_DEPTH = 150  # nesting of expressions and statements; later passes recurse over the tree
 
 _TOKEN_TEXT = {
     "SEMICOLON": "';'",
@@ -211,12 +212,24 @@ def _syntax_error(exc: UnexpectedInput) -> Diagnostic:
 
 @lru_cache(maxsize=20000)
 def parse(code: str) -> ParseResult:
-    """Parses one processor body; never raises: problems come back as positioned diagnostics."""
+    """Parses one processor body; never raises: problems come back as positioned diagnostics.
+
+    Well-formed code takes the recursive-descent reader (descent.py), several times faster than
+    lark; whatever it declines goes to lark, so every diagnostic comes from the grammar.
+    """
     if len(code) > MAX_CODE_CHARS:
         return ParseResult(
             None,
             (error("E102", f"the code is {len(code):,} characters long; the limit is {MAX_CODE_CHARS:,}"),),
         )
+    program = descent.read(code)
+    if program is not None:
+        return ParseResult(program, ())
+    return parse_by_grammar(code)
+
+
+def parse_by_grammar(code: str) -> ParseResult:
+    """Parses with lark from grammar.lark: the reference reader, and the one that explains errors."""
     try:
         return ParseResult(_PARSER.parse(code), ())
     except _TooDeep as exc:
