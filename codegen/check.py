@@ -7,10 +7,12 @@ and then the graph. `check_document` is the one-shot form.
 
 from __future__ import annotations
 
+import gc
 import hashlib
 import json
 from collections import OrderedDict
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -105,7 +107,8 @@ class Checker:
         symbols_from: _Run | None = None,
     ) -> CheckResult:
         run = _Run(self, document, base_dir)
-        run.execute(symbols_from)
+        with _collector_paused():
+            run.execute(symbols_from)
         self._last = run
 
         def build() -> ir.Program:
@@ -140,16 +143,19 @@ class Checker:
         self._last_graph = (graph, out)
         return out
 
-    def local_diagnostics(self, p: ProcessorDecl, env_key: str, elab: Elaboration, make) -> list[Diagnostic]:
-        """One processor's own diagnostics, kept while the same declaration is checked again."""
+    def processor_check(
+        self, p: ProcessorDecl, symbols: Symbols, elab: Elaboration
+    ) -> tuple[list[Diagnostic], Node]:
+        """One processor's own diagnostics and its node of the graph, kept while the same
+        declaration is checked again with the same elaboration."""
         entry = self._locals.get(id(p))
-        if entry is not None and entry[0] is p and entry[1] == env_key and entry[2] is elab:
+        if entry is not None and entry[0] is p and entry[1] == symbols.env_key and entry[2] is elab:
             return entry[3]
         if len(self._locals) > 50000:
             self._locals.clear()
-        diagnostics = make()
-        self._locals[id(p)] = (p, env_key, elab, diagnostics)
-        return diagnostics
+        out = (processor_diagnostics(p, elab, symbols), _graph_node(p, elab))
+        self._locals[id(p)] = (p, symbols.env_key, elab, out)
+        return out
 
     @property
     def last_document(self) -> ModelDocument | None:
@@ -163,6 +169,23 @@ class Checker:
             return elaborate(parsed.program, env, processor)
 
         return self._elaborations.get_or((code, env_key, processor), make)
+
+
+@contextmanager
+def _collector_paused() -> Iterator[None]:
+    """Holds off Python's cyclic garbage collector while a check allocates its trees.
+
+    A check builds hundreds of thousands of small acyclic objects (syntax trees, IR); the
+    collector would scan them again and again as they pile up, a third of a cold check's time.
+    """
+    if not gc.isenabled():  # already paused, perhaps by a check in another thread
+        yield
+        return
+    gc.disable()
+    try:
+        yield
+    finally:
+        gc.enable()
 
 
 _default = Checker()
@@ -199,12 +222,16 @@ class _Run:
         self.schedule: list[ir.ScheduleEntry] = []
         self.symbols: Symbols | None = None
         self.wiring: Wiring | None = None
+        self.wiring_problems: list[Diagnostic] = []
         self.elaborations: dict[str, Elaboration] = {}
         self.integrated: set[str] = set()
 
     def execute(self, symbols_from: _Run | None = None) -> None:
-        if symbols_from is not None and symbols_from.symbols is not None:
-            self.symbols = symbols_from.symbols  # same states, parameters and platform: only code changed
+        # An edit of code alone (Checker.edit_code) keeps every declaration: the symbols and the
+        # wiring are the last run's.
+        edit = symbols_from is not None and symbols_from.wiring is not None
+        if edit:
+            self.symbols = symbols_from.symbols
         else:
             platform, problems = resolve_platform(self.doc.platform, self.base_dir)
             self.diagnostics += problems
@@ -213,18 +240,24 @@ class _Run:
             self.symbols = build_symbols(self.doc, platform)
         symbols = self.symbols
         self.diagnostics += symbols.diagnostics
-        self.wiring = Wiring(symbols)
-        for p in self._unique_processors():
-            self.diagnostics += self.wiring.add(p)
+        processors = self._unique_processors()
+        if edit:
+            self.wiring, self.wiring_problems = symbols_from.wiring, symbols_from.wiring_problems
+        else:
+            self.wiring = Wiring(symbols)
+            self.wiring_problems = [d for p in processors for d in self.wiring.add(p)]
+            self.wiring_problems += self.wiring.diagnostics(self.doc)
+        self.diagnostics += self.wiring_problems
+        nodes = {}
+        for p in processors:
             elab = self.checker.elaboration(p.code, symbols.env, symbols.env_key, p.name)
             self.elaborations[p.name] = elab
             if not unparsed(elab):
                 self.integrated |= set(elab.derivatives)
-            self.diagnostics += self.checker.local_diagnostics(
-                p, symbols.env_key, elab, lambda p=p, elab=elab: processor_diagnostics(p, elab, symbols)
-            )
-        self.diagnostics += self.wiring.diagnostics(self.doc)
-        self.schedule, problems = self.checker.schedule(self._graph())
+            diagnostics, nodes[p.name] = self.checker.processor_check(p, symbols, elab)
+            self.diagnostics += diagnostics
+        graph = Graph(nodes, dict(self.wiring.writer), frozenset(self.integrated))
+        self.schedule, problems = self.checker.schedule(graph)
         # A read the architecture table already flags (W044) need not be flagged again as late.
         flagged = {(d.processor, d.state) for d in self.diagnostics if d.code == "W044"}
         self.diagnostics += [
@@ -253,19 +286,6 @@ class _Run:
                 out.append(p)
         return out
 
-    def _graph(self) -> Graph:
-        nodes = {}
-        for p in self.doc.processors:
-            if p.name not in self.elaborations or p.name in nodes:
-                continue
-            elab = self.elaborations[p.name]
-            # What the code reads; the declared list stands in for code that did not parse.
-            reads = {r for r in elab.reads if not r.startswith("mates.")} or {
-                r for r in p.reads if not r.startswith("mates.")
-            }
-            nodes[p.name] = Node(p.name, p.kind, p.effective_level, frozenset(reads))
-        return Graph(nodes, dict(self.wiring.writer), frozenset(self.integrated))
-
     def program(self, revision: str) -> ir.Program:
         return build_program(
             self.doc,
@@ -276,6 +296,14 @@ class _Run:
             self.integrated,
             revision,
         )
+
+
+def _graph_node(p: ProcessorDecl, elab: Elaboration) -> Node:
+    # What the code reads; the declared list stands in for code that did not parse.
+    reads = {r for r in elab.reads if not r.startswith("mates.")} or {
+        r for r in p.reads if not r.startswith("mates.")
+    }
+    return Node(p.name, p.kind, p.effective_level, frozenset(reads))
 
 
 def _order(d: Diagnostic):

@@ -11,16 +11,17 @@ from __future__ import annotations
 
 import re
 from bisect import bisect_right
+from operator import itemgetter
 
 from codegen.lang import ast
 
 _MAX_NESTING = 48  # recursion of this reader (parentheses, unary operators, ?:, statements)
 
-# One match per token: what grammar.lark ignores (WS, COMMENT, BLOCK_COMMENT), then the token:
-# a name or keyword, an operator, a number (FLOAT before INT, as lark orders them), the end, or
-# a character that starts no token (the reader declines there).
+# One match per token: what grammar.lark ignores (WS, then COMMENT and BLOCK_COMMENT each with
+# the WS after it), then the token: a name or keyword, an operator, a number (FLOAT before INT,
+# as lark orders them), the end, or a character that starts no token (the reader declines there).
 _TOKEN = re.compile(
-    r"(?:[ \t\f\r\n]+|//[^\n]*|/\*[\s\S]*?\*/)*"
+    r"[ \t\f\r\n]*(?:(?://[^\n]*|/\*[\s\S]*?\*/)[ \t\f\r\n]*)*"
     r"([A-Za-z_][A-Za-z0-9_]*"
     r"|[-+*/%=!<>]=|[(){}\[\];,*/%<>=!?:']|\+\+?|--?|&&|\|\|"
     r"|(?:\d+\.\d*|\.\d+)(?:[eE][+-]?\d+)?|\d+[eE][+-]?\d+|\d+|\."
@@ -96,9 +97,10 @@ class _Reader:
     """One body's tokens and a cursor over them; each method reads one rule of grammar.lark."""
 
     def __init__(self, code: str):
-        matches = [(m[1], m.start(1)) for m in _TOKEN.finditer(code)]
-        self.texts = [text for text, _ in matches]
-        self.starts = [start for _, start in matches]
+        # The matches are kept, not their offsets: only the tokens that start a node need one.
+        self.code = code
+        self.matches = list(_TOKEN.finditer(code))
+        self.texts = list(map(itemgetter(1), self.matches))
         self.kinds = [_SPELLED.get(text) or _kind(text) for text in self.texts]
         self.newlines = [m.start() for m in _NEWLINE.finditer(code)]
         self.i = 0
@@ -116,7 +118,7 @@ class _Reader:
 
     def _at(self, i: int) -> dict:
         """The line and column of token i, as the keyword arguments of a node."""
-        start = self.starts[i]
+        start = self.matches[i].start(1)
         line = bisect_right(self.newlines, start)
         return {"line": line + 1, "column": start - (self.newlines[line - 1] if line else -1)}
 
@@ -129,7 +131,8 @@ class _Reader:
         op = self.kinds[i][0]
         self.kinds[i : i + 1] = [op, op]
         self.texts[i : i + 1] = [op, op]
-        self.starts.insert(i + 1, self.starts[i] + 1)
+        # The second operator's match: the token that starts one character later.
+        self.matches.insert(i + 1, _TOKEN.match(self.code, self.matches[i].start(1) + 1))
         return op
 
     def _enter(self) -> None:
