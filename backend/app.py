@@ -15,6 +15,7 @@ from fastapi import FastAPI
 from fastapi.responses import RedirectResponse
 from fastapi.staticfiles import StaticFiles
 
+from backend import openapi
 from backend.api import errors
 from backend.api.body_limit import BodyLimitMiddleware
 from backend.core.config import Settings
@@ -84,6 +85,7 @@ def create_app(settings: Settings | None = None, *, database: Database | None = 
         module = importlib.import_module(f"backend.api.routes.{name}")
         app.include_router(module.router, prefix="/api")
     app.include_router(importlib.import_module("backend.api.routes.live").router)  # websockets, under /ws
+    openapi.install(app)
 
     if (settings.frontend_dir / "index.html").is_file():
         # The browser IDE: its page at /, its assets below (after every API route, so none is hidden).

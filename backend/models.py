@@ -38,7 +38,6 @@ NAMING_CONVENTION = {
 
 ROLES = ("owner", "editor", "reviewer", "viewer")
 REVIEW_STATES = ("open", "approved", "changes_requested")
-JOB_STATES = ("queued", "running", "succeeded", "failed", "cancelled")
 
 
 def utcnow() -> datetime:
@@ -214,7 +213,7 @@ class Platform(Base):
 
 class Job(Base):
     """A background job (generate, build, simulate, benchmark). `state` is free text on purpose:
-    JOB_STATES are the ones in use, and a new one (say "cancelled") needs no migration."""
+    backend.jobs.spec.JobState lists the ones in use, and a new one needs no migration."""
 
     __tablename__ = "jobs"
 

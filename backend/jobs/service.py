@@ -33,13 +33,20 @@ from backend.core.db import Database
 from backend.jobs.events import JobEvents
 from backend.jobs.executor import Executor, OnProgress, make_executor
 from backend.jobs.limits import time_limit
-from backend.jobs.spec import RESTARTED, JobCancelled, JobFailed, JobOutcome, JobSpec
+from backend.jobs.spec import (
+    RESTARTED,
+    UNFINISHED,
+    JobCancelled,
+    JobFailed,
+    JobOutcome,
+    JobSpec,
+    JobState,
+)
+from backend.messages import JobEvent
 from backend.models import Job, Revision, User, utcnow
 
 logger = logging.getLogger(__name__)
 
-UNFINISHED = ("queued", "running")
-TERMINAL = ("succeeded", "failed", "cancelled")
 STOPPED = "server stopped while the job ran"
 # How long a cancel request waits for the writer thread before the API gives up (503).
 CANCEL_WAIT_S = 30.0
@@ -70,14 +77,9 @@ def json_safe(value: Any) -> Any:
 
 
 def snapshot(job: Job) -> dict[str, Any]:
-    """What a job watcher is told each time the job changes."""
-    return {
-        "id": job.id,
-        "state": job.state,
-        "progress": job.progress,
-        "message": job.message,
-        "error": job.error,
-    }
+    """What a job watcher is told each time the job changes (backend.messages.JobEvent)."""
+    event = JobEvent(id=job.id, state=job.state, progress=job.progress, message=job.message, error=job.error)
+    return event.model_dump(mode="json")
 
 
 class JobService:
@@ -110,7 +112,7 @@ class JobService:
                 session.execute(
                     update(Job)
                     .where(Job.id.in_(ids))
-                    .values(state="failed", error=RESTARTED, message=RESTARTED, finished_at=utcnow())
+                    .values(state=JobState.FAILED, error=RESTARTED, message=RESTARTED, finished_at=utcnow())
                 )
         if ids:
             logger.warning("failed %d jobs left unfinished by a previous server: %s", len(ids), ids)
@@ -126,7 +128,7 @@ class JobService:
             session.execute(
                 update(Job)
                 .where(Job.id.in_(self._submitted), Job.state.in_(UNFINISHED))
-                .values(state="failed", error=STOPPED, message=STOPPED, finished_at=utcnow())
+                .values(state=JobState.FAILED, error=STOPPED, message=STOPPED, finished_at=utcnow())
             )
 
     # --- creating ---------------------------------------------------------------------------------
@@ -151,7 +153,7 @@ class JobService:
             revision_id=revision.id,
             kind=kind,
             params=params,
-            state="queued",
+            state=JobState.QUEUED,
             progress=0.0,
             message="queued",
             created_by=user.id if user else None,
@@ -206,10 +208,15 @@ class JobService:
                 return CancelAnswer("stopping", job.state)
             # Also for a queued job, whose row is final now: executor.forget once its future is done.
             self._cancels[job_id] = by
-            finished = job.state == "queued"
+            finished = job.state == JobState.QUEUED
             if finished:  # whatever its worker still does with it is ignored
                 reason = cancelled_by(by)
-                job.state, job.error, job.message, job.finished_at = "cancelled", reason, reason, utcnow()
+                job.state, job.error, job.message, job.finished_at = (
+                    JobState.CANCELLED,
+                    reason,
+                    reason,
+                    utcnow(),
+                )
             else:
                 job.message = f"cancelling (requested by {by})"
             event, state = snapshot(job), job.state
@@ -250,8 +257,8 @@ class JobService:
             job = session.get(Job, job_id)
             if job is None or job.state not in UNFINISHED:
                 return
-            if job.state == "queued":
-                job.state, job.started_at = "running", utcnow()
+            if job.state == JobState.QUEUED:
+                job.state, job.started_at = JobState.RUNNING, utcnow()
             job.progress = fraction
             if job_id not in self._cancels:  # else the message keeps saying that it is cancelling
                 job.message = message[:2000]
@@ -268,12 +275,12 @@ class JobService:
                 self.executor.forget(job_id)
             except Exception:
                 logger.exception("could not forget the cancel of job %s", job_id)
-        state = "failed"
+        state = JobState.FAILED
         try:
             outcome = future.result()
         except JobCancelled:
             # Stopped by its worker at our request: nothing it made is kept, not even a partial result.
-            state, error = "cancelled", cancelled_by(cancelled_by_user or "the server")
+            state, error = JobState.CANCELLED, cancelled_by(cancelled_by_user or "the server")
         except JobFailed as exc:
             error, partial = exc.reason, exc.result
         except CancelledError:
@@ -295,7 +302,7 @@ class JobService:
             if outcome is not None:
                 for file in outcome.files:
                     store_blob(session, file.data, name=file.name, media_type=file.media_type, job_id=job_id)
-                job.state, job.progress, job.result = "succeeded", 1.0, json_safe(outcome.result)
+                job.state, job.progress, job.result = JobState.SUCCEEDED, 1.0, json_safe(outcome.result)
                 job.message = f"{job.kind} succeeded, {len(outcome.files)} files"
             else:
                 job.state, job.error, job.message = state, error, error

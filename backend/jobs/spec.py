@@ -5,12 +5,36 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from enum import StrEnum
 from typing import Any
 
 # progress(fraction 0..1, message): how a job function reports where it is.
 Progress = Callable[[float, str], None]
 
-KINDS = ("check", "generate", "build", "simulate", "benchmark")
+
+class JobKind(StrEnum):
+    """What a job does; the one list of kinds (the OpenAPI schema carries it to the browser)."""
+
+    CHECK = "check"
+    GENERATE = "generate"
+    BUILD = "build"
+    SIMULATE = "simulate"
+    BENCHMARK = "benchmark"
+
+
+class JobState(StrEnum):
+    """Where a job is: queued, then running, then one of the three ends."""
+
+    QUEUED = "queued"
+    RUNNING = "running"
+    SUCCEEDED = "succeeded"
+    FAILED = "failed"
+    CANCELLED = "cancelled"
+
+
+KINDS = tuple(JobKind)
+UNFINISHED = (JobState.QUEUED, JobState.RUNNING)
+TERMINAL = (JobState.SUCCEEDED, JobState.FAILED, JobState.CANCELLED)
 
 # The reasons a job fails without having run; the service and the tests rely on the wording.
 NOT_AVAILABLE = "not available in this build"

@@ -3,13 +3,32 @@
 from __future__ import annotations
 
 from datetime import datetime
-from typing import Any, Literal
+from enum import StrEnum
+from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
-JobKind = Literal["check", "generate", "build", "simulate", "benchmark"]
-JobState = Literal["queued", "running", "succeeded", "failed", "cancelled"]
-Target = Literal["python", "cpp", "protocol", "docs", "monitor", "all"]
+from backend.jobs.spec import JobKind, JobState
+
+
+class Target(StrEnum):
+    """What a generate job writes (codegen/targets/); `all` stands for every one."""
+
+    PYTHON = "python"
+    CPP = "cpp"
+    PROTOCOL = "protocol"
+    DOCS = "docs"
+    MONITOR = "monitor"
+    ALL = "all"
+
+
+class Controller(StrEnum):
+    """How a simulated robot runs its model: the generated Python or the compiled C++."""
+
+    PYTHON = "python"
+    CPP = "cpp"
+
+
 # Shipped scenario names only (sim/scenarios/NAME.yaml): a job never opens a path a client chose.
 ScenarioName = Field(default="penalty", pattern=r"^[a-z0-9][a-z0-9_-]{0,63}$")
 
@@ -23,7 +42,7 @@ class CheckParams(Strict):
 
 
 class GenerateParams(Strict):
-    targets: list[Target] = Field(default=["all"], min_length=1, max_length=6)
+    targets: list[Target] = Field(default=[Target.ALL], min_length=1, max_length=6)
 
 
 class BuildParams(Strict):
@@ -34,7 +53,7 @@ class SimulateParams(Strict):
     scenario: str = ScenarioName
     seconds: float | None = Field(default=None, gt=0, le=3600)
     seed: int | None = Field(default=None, ge=0, le=2**31 - 1)
-    controller: Literal["python", "cpp"] = "python"
+    controller: Controller = Controller.PYTHON
     team: int = Field(default=0, ge=0, le=1, description="the scenario team that runs this model")
     stream: bool = Field(default=True, description="stream the run to /ws/runs/job-{id} while it runs")
     speed: float = Field(default=0.0, ge=0, le=1000, description="times real time; 0: as fast as it goes")
@@ -45,16 +64,16 @@ class BenchmarkParams(Strict):
     scenario: str = ScenarioName
     seconds: float | None = Field(default=None, gt=0, le=3600)
     seeds: int = Field(default=5, ge=1, le=100)
-    controller: Literal["python", "cpp"] = "python"
+    controller: Controller = Controller.PYTHON
     team: int = Field(default=0, ge=0, le=1, description="the scenario team that runs the revisions")
 
 
-PARAMS: dict[str, type[Strict]] = {
-    "check": CheckParams,
-    "generate": GenerateParams,
-    "build": BuildParams,
-    "simulate": SimulateParams,
-    "benchmark": BenchmarkParams,
+PARAMS: dict[JobKind, type[Strict]] = {
+    JobKind.CHECK: CheckParams,
+    JobKind.GENERATE: GenerateParams,
+    JobKind.BUILD: BuildParams,
+    JobKind.SIMULATE: SimulateParams,
+    JobKind.BENCHMARK: BenchmarkParams,
 }
 
 
@@ -77,9 +96,9 @@ class JobPublic(BaseModel):
     id: int
     model_id: int | None
     revision_id: int | None
-    kind: str
+    kind: JobKind
     params: dict[str, Any]
-    state: JobState | str
+    state: JobState
     progress: float
     message: str | None
     error: str | None
@@ -96,7 +115,7 @@ class JobEnded(BaseModel):
     """The answer to cancelling a job that has ended already (409)."""
 
     detail: str
-    state: JobState | str
+    state: JobState
 
 
 class RunPublic(BaseModel):

@@ -157,7 +157,7 @@ def create_job(
     poll `GET /api/jobs/{id}` or watch `/ws/jobs/{id}`. `params` depend on `kind`."""
     model, _role = authorize(session, user, model_id, "write", anonymous_read=settings.allow_anonymous_read)
     try:
-        params = PARAMS[body.kind].model_validate(body.params).model_dump()
+        params = PARAMS[body.kind].model_validate(body.params).model_dump(mode="json")
     except ValidationError as exc:
         first = exc.errors()[0]
         return field_error(["body", "params", *first["loc"]], first["msg"], first["type"])

@@ -14,6 +14,7 @@ import asyncio
 import time
 
 from fastapi import APIRouter, HTTPException, WebSocket, WebSocketDisconnect
+from pydantic import ValidationError
 
 from backend.api.connections import (
     Refused,
@@ -29,7 +30,9 @@ from backend.api.connections import (
 from backend.api.routes.jobs import get_hub, get_jobs, readable_job
 from backend.crud.revisions import head_of
 from backend.drafts import Draft
-from backend.jobs.service import TERMINAL, snapshot
+from backend.jobs.service import snapshot
+from backend.jobs.spec import TERMINAL
+from backend.messages import IngestError, LiveCheck, LiveError, RunDescription
 from backend.monitoring.frames import FrameError, parse_frames, robot_widths
 from backend.monitoring.hub import MAX_BATCH, RunConflict, RunRefused
 
@@ -83,19 +86,15 @@ async def live_validation(websocket: WebSocket, model_id: int) -> None:
             if error is None and draft.document is None:
                 error = {"error": "no draft yet: send {document: MODEL} first", "loc": []}
             if error is not None:
-                await websocket.send_json({"type": "error", "seq": seq, **error})
+                await websocket.send_json(LiveError(seq=seq, **error).model_dump(mode="json"))
                 continue
             draft.seq += 1
             answer = await asyncio.to_thread(draft.check)
             elapsed = (time.perf_counter() - start) * 1000
-            await websocket.send_json(
-                {
-                    "type": "check",
-                    "seq": seq if seq is not None else draft.seq,
-                    **answer,
-                    "elapsed_ms": round(elapsed, 3),
-                }
+            check = LiveCheck(
+                seq=seq if seq is not None else draft.seq, **answer, elapsed_ms=round(elapsed, 3)
             )
+            await websocket.send_json(check.model_dump(mode="json"))
     except WebSocketDisconnect:
         return
 
@@ -181,6 +180,12 @@ async def ingest(websocket: WebSocket, name: str) -> None:
                     raise FrameError(f"not a JSON message: {exc}") from None
                 if run.description is None:
                     robot_widths(data)
+                    try:
+                        RunDescription.model_validate(data)
+                    except ValidationError as exc:
+                        first = exc.errors()[0]
+                        where = ".".join(str(part) for part in first["loc"])
+                        raise FrameError(f"description.{where}: {first['msg']}") from None
                     run.describe(data)
                     continue
                 for frame in parse_frames(data, run.widths, text):
@@ -190,7 +195,7 @@ async def ingest(websocket: WebSocket, name: str) -> None:
                 if errors > MAX_INGEST_ERRORS:
                     await websocket.close(code=1008, reason="too many malformed messages")
                     return
-                await websocket.send_json({"type": "error", "error": str(exc)})
+                await websocket.send_json(IngestError(error=str(exc)).model_dump(mode="json"))
     except WebSocketDisconnect:
         return
     finally:
