@@ -18,7 +18,7 @@ $(STAMP): pyproject.toml
 install: $(STAMP)
 
 # The browser IDE, built into frontend/dist (served at / by the service); npm ci: the lock file's versions.
-$(FRONTEND): frontend/package.json frontend/package-lock.json frontend/index.html frontend/vite.config.js $(shell find frontend/src -type f)
+$(FRONTEND): frontend/package.json frontend/package-lock.json frontend/index.html frontend/vite.config.ts $(shell find frontend/src -type f)
 	@command -v npm >/dev/null || { echo "make: the browser IDE needs Node.js 20.19+ and npm (https://nodejs.org)"; exit 1; }
 	cd frontend && npm ci --no-audit --no-fund --loglevel=error && npm run build --silent
 	touch $(FRONTEND)

@@ -1,14 +1,14 @@
 // The shell: who is signed in, the top bar, and the page of the present route.
 import { useCallback, useEffect, useState } from "react";
-import { api } from "./api.js";
-import Dashboard from "./dashboard/Dashboard.jsx";
-import Editor from "./editor/Editor.jsx";
-import Jobs from "./jobs/Jobs.jsx";
-import Login from "./pages/Login.jsx";
-import ModelTabs from "./pages/ModelTabs.jsx";
-import Models from "./pages/Models.jsx";
-import Review from "./review/Review.jsx";
-import { href, useRoute } from "./router.js";
+import { api } from "./api";
+import Dashboard from "./dashboard/Dashboard";
+import Editor from "./editor/Editor";
+import Jobs from "./jobs/Jobs";
+import Login from "./pages/Login";
+import ModelTabs from "./pages/ModelTabs";
+import Models from "./pages/Models";
+import Review from "./review/Review";
+import { href, useRoute } from "./router";
 
 export default function App() {
   const [user, setUser] = useState(undefined); // undefined: not known yet; null: signed out

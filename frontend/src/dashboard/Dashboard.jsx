@@ -1,8 +1,8 @@
 // The live monitor (beTee, paper section 5): #/monitor lists the live runs and starts a
 // simulation; #/monitor/NAME watches one run.
-import RunList from "./RunList.jsx";
-import RunView from "./RunView.jsx";
-import StartSimulation from "./StartSimulation.jsx";
+import RunList from "./RunList";
+import RunView from "./RunView";
+import StartSimulation from "./StartSimulation";
 import "./dashboard.css";
 
 export default function Dashboard({ run }) {

@@ -1,8 +1,8 @@
 // A simulation job's state, progress and, if it failed or was cancelled, why; a running or
 // queued job can be cancelled from here (POST /api/jobs/{id}/cancel).
 import { useState } from "react";
-import { api } from "../api.js";
-import { FINISHED } from "../jobs/job.js";
+import { api } from "../api";
+import { FINISHED } from "../jobs/job";
 
 export default function JobStatus({ id, job }) {
   const [cancelError, setCancelError] = useState(null);

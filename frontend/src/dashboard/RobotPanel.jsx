@@ -1,9 +1,9 @@
 // One robot of a run: its activation bars, a plot of the states picked, and the newest values.
 import { useMemo, useState } from "react";
-import ActivationBars, { round } from "./ActivationBars.jsx";
-import StatePicker from "./StatePicker.jsx";
-import StatePlot, { COLORS } from "./StatePlot.jsx";
-import { activations, defaultPicks } from "./states.js";
+import ActivationBars, { round } from "./ActivationBars";
+import StatePicker from "./StatePicker";
+import StatePlot, { COLORS } from "./StatePlot";
+import { activations, defaultPicks } from "./states";
 import "./dashboard.css";
 
 /** `robot`: {name, team, states}; `index`: its place in the frames; `version`: changes with new frames. */

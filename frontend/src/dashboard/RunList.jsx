@@ -1,7 +1,7 @@
 // The live runs (GET /api/runs), read again every few seconds; each opens its run view.
 import { useEffect, useState } from "react";
-import { api } from "../api.js";
-import { href } from "../router.js";
+import { api } from "../api";
+import { href } from "../router";
 import "./dashboard.css";
 
 const REFRESH_MS = 3000;

@@ -1,11 +1,11 @@
 // #/monitor/NAME: one live run, beTee style (paper section 5): per robot the activations as bars
 // and a time plot of the states picked; the frame counter, simulated time, frames dropped, the end.
 import { useEffect } from "react";
-import { href } from "../router.js";
-import { FINISHED, jobOfRun, useJob } from "../jobs/job.js";
-import JobStatus from "./JobStatus.jsx";
-import RobotPanel from "./RobotPanel.jsx";
-import { useRunStream } from "./stream.js";
+import { href } from "../router";
+import { FINISHED, jobOfRun, useJob } from "../jobs/job";
+import JobStatus from "./JobStatus";
+import RobotPanel from "./RobotPanel";
+import { useRunStream } from "./stream";
 import "./dashboard.css";
 
 const RETRY_MS = 1000;

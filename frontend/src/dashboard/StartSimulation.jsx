@@ -2,9 +2,9 @@
 // open the run: a job's run is `job-{id}` (backend/api/routes/jobs.py), open from the moment the
 // job is created and described once the simulation starts.
 import { useEffect, useState } from "react";
-import { api } from "../api.js";
-import { CONTROLLERS, SCENARIOS } from "../jobs/params.js";
-import { go } from "../router.js";
+import { api } from "../api";
+import { CONTROLLERS, SCENARIOS } from "../jobs/params";
+import { go } from "../router";
 import "./dashboard.css";
 
 export default function StartSimulation() {

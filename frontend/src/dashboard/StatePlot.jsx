@@ -3,7 +3,7 @@
 import { useEffect, useRef } from "react";
 import uPlot from "uplot";
 import "uplot/dist/uPlot.min.css";
-import { WINDOW_SECONDS } from "./history.js";
+import { WINDOW_SECONDS } from "./history";
 import "./dashboard.css";
 
 export const COLORS = [

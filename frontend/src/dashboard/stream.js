@@ -3,9 +3,9 @@
 // Frames go into a StateHistory as they arrive; the page hears of them at most once per
 // animation frame, so that a run faster than the screen does not freeze it.
 import { useCallback, useEffect, useState } from "react";
-import { socketUrl } from "../api.js";
-import { StateHistory, rowsFor } from "./history.js";
-import { robotStates, robotWidth } from "./states.js";
+import { socketUrl } from "../api";
+import { StateHistory, rowsFor } from "./history";
+import { robotStates, robotWidth } from "./states";
 
 /** Why the service closed a run's socket: its code is 4000 + an HTTP status (docs/jobs-and-monitoring.md). */
 export function closeText(name, code, reason) {

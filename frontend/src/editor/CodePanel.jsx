@@ -4,7 +4,7 @@ import { linter, lintGutter, setDiagnostics } from "@codemirror/lint";
 import { EditorState } from "@codemirror/state";
 import { EditorView, basicSetup } from "codemirror";
 import { useEffect, useRef } from "react";
-import { equations } from "./equations.js";
+import { equations } from "./equations";
 
 /** Checker diagnostics (1-based line and column) as CodeMirror's, clamped to the present text. */
 function marks(diagnostics, doc) {

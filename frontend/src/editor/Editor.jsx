@@ -2,19 +2,19 @@
 // live validation of every change, and saving as a new revision. The draft lives here and only
 // here changes; nothing but "Load head" (after asking) ever replaces it.
 import { useCallback, useEffect, useMemo, useRef, useState } from "react";
-import { api } from "../api.js";
-import { DiagnosticTable, ScheduleList } from "../check/Diagnostics.jsx";
-import { StatusLine } from "./CheckPanel.jsx";
-import * as edits from "./edits.js";
-import GraphView from "./GraphView.jsx";
-import { useLiveCheck } from "./live.js";
-import { nameProblem } from "./names.js";
-import ProcessorPanel from "./ProcessorPanel.jsx";
-import SavePanel from "./SavePanel.jsx";
-import { useSaving } from "./saving.js";
-import StatePanel from "./StatePanel.jsx";
-import { guardLeaving } from "../router.js";
-import StructurePanel from "./StructurePanel.jsx";
+import { api } from "../api";
+import { DiagnosticTable, ScheduleList } from "../check/Diagnostics";
+import { StatusLine } from "./CheckPanel";
+import * as edits from "./edits";
+import GraphView from "./GraphView";
+import { useLiveCheck } from "./live";
+import { nameProblem } from "./names";
+import ProcessorPanel from "./ProcessorPanel";
+import SavePanel from "./SavePanel";
+import { useSaving } from "./saving";
+import StatePanel from "./StatePanel";
+import { guardLeaving } from "../router";
+import StructurePanel from "./StructurePanel";
 import "./editor.css";
 
 /** The platform a document names (the service's copy), or the inline one it carries. */

@@ -3,9 +3,9 @@
 import { Background, Controls, MiniMap, ReactFlow } from "@xyflow/react";
 import "@xyflow/react/style.css";
 import { useCallback, useEffect, useMemo, useRef, useState } from "react";
-import { layoutOf } from "./edits.js";
-import { connectionEdit, draftToFlow, processorId, stateId, structureKey, withCheck } from "./graph.js";
-import { nodeTypes } from "./nodes.jsx";
+import { layoutOf } from "./edits";
+import { connectionEdit, draftToFlow, processorId, stateId, structureKey, withCheck } from "./graph";
+import { nodeTypes } from "./nodes";
 
 const VIEW_KEYS = ["measured", "selected", "dragging", "width", "height"];
 

@@ -1,8 +1,8 @@
 // The selected processor: its name, kind, behavior, level, doc, what it reads and writes, and its code.
-import CodePanel from "./CodePanel.jsx";
-import { PROCESSOR_KINDS } from "./edits.js";
-import { LazyField } from "./fields.jsx";
-import { KIND_LABEL } from "./nodes.jsx";
+import CodePanel from "./CodePanel";
+import { PROCESSOR_KINDS } from "./edits";
+import { LazyField } from "./fields";
+import { KIND_LABEL } from "./nodes";
 
 function Links({ title, entries, onRemove }) {
   return (

@@ -2,9 +2,9 @@
 // properties changed (docs/language.md: type, unit, range, init, public, actuator, doc) or deleted.
 // Text that is no value at all is refused here; a value the model cannot take (an init of the
 // wrong type, a type that does not parse) goes into the draft, and the checker says what is wrong.
-import { STATE_CLASSES } from "./edits.js";
-import { LazyField } from "./fields.jsx";
-import { parseScalar, scalarText } from "./json.js";
+import { STATE_CLASSES } from "./edits";
+import { LazyField } from "./fields";
+import { parseScalar, scalarText } from "./json";
 
 function valueText(value) {
   if (value === undefined || value === null) return "";

@@ -1,8 +1,8 @@
 // Growing the hypergraph: a new processor (name, kind), a new state (name, class), the parameters.
 import { useState } from "react";
-import { PROCESSOR_KINDS, STATE_CLASSES, isMapping, takenNames } from "./edits.js";
-import { parseScalar, scalarText } from "./json.js";
-import { nameProblem } from "./names.js";
+import { PROCESSOR_KINDS, STATE_CLASSES, isMapping, takenNames } from "./edits";
+import { parseScalar, scalarText } from "./json";
+import { nameProblem } from "./names";
 
 function AddProcessor({ draft, platform, onAdd }) {
   const [name, setName] = useState("");

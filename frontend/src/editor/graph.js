@@ -2,8 +2,8 @@
 // platform's sensors and actuators), edges state -> processor for reads, processor -> state for
 // writes, target -> actuator for the generated superposition; and a drawn connection as an edit.
 import { MarkerType } from "@xyflow/react";
-import { layoutOf } from "./edits.js";
-import { placeNodes } from "./layout.js";
+import { layoutOf } from "./edits";
+import { placeNodes } from "./layout";
 
 export const processorId = (name) => `p:${name}`;
 export const stateId = (name) => `s:${name}`;

@@ -1,6 +1,6 @@
 // Values of model documents read with api(path, { keepFloats: true }): integral floats are raw
 // JSON there (api.js says why); these helpers read, parse and show such values.
-import { RAW_JSON as RAW } from "../api.js";
+import { RAW_JSON as RAW } from "../api";
 
 /** A number of a document as a JS number (raw JSON floats included), anything else as it is. */
 export function plain(value) {

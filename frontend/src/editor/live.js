@@ -3,7 +3,7 @@
 // `seq`; only the answer to the latest message counts. A dropped connection is opened again and
 // gets the whole draft first, since the server's draft of a new connection is the head revision.
 import { useEffect, useRef, useState } from "react";
-import { socketUrl } from "../api.js";
+import { socketUrl } from "../api";
 
 const DEBOUNCE_MS = 150;
 const RETRY_MS = [250, 500, 1000, 2000, 4000];

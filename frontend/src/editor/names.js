@@ -1,6 +1,6 @@
 // Names a model may use (codegen/names.py, checked again here so that a refused name changes
 // nothing): a letter, then letters, digits or `_`; no keyword, constant or `__`.
-import { takenNames } from "./edits.js";
+import { takenNames } from "./edits";
 
 const IDENTIFIER = /^[A-Za-z][A-Za-z0-9_]{0,63}$/;
 const KEYWORDS = new Set([

@@ -1,7 +1,7 @@
 // Saving the draft as a revision (POST /api/models/{id}/revisions): the revision it is based on,
 // the branch it goes to, what was saved last (to tell unsaved changes), and a 409's head.
 import { useCallback, useState } from "react";
-import { api } from "../api.js";
+import { api } from "../api";
 
 const IDLE = { busy: false, notice: null, error: null, conflict: null };
 

@@ -1,8 +1,8 @@
 // A job's files: a download link each, the zip of all, and text files shown on request (the
 // first LIMIT bytes, with a note when the file is longer).
 import { useEffect, useState } from "react";
-import { LIMIT, isText, readText } from "./artifact.js";
-import { formatSize } from "./format.js";
+import { LIMIT, isText, readText } from "./artifact";
+import { formatSize } from "./format";
 
 export default function Artifacts({ job }) {
   const [shown, setShown] = useState(null); // the artifact id shown inline

@@ -1,7 +1,7 @@
 // Cancel a queued or running job (POST /api/jobs/{id}/cancel): a queued one ends at once, a
 // running one at its next progress report; the job's live state shows the end.
 import { useState } from "react";
-import { api } from "../api.js";
+import { api } from "../api";
 
 export default function CancelButton({ job }) {
   const [busy, setBusy] = useState(false);

@@ -1,6 +1,6 @@
 // The checker's answer as a job carries it (check.json, or the result of a job whose model did
 // not pass): the verdict, every diagnostic with its code and place, and the schedule.
-import { DiagnosticTable, ScheduleList } from "../check/Diagnostics.jsx";
+import { DiagnosticTable, ScheduleList } from "../check/Diagnostics";
 
 /** A checker answer {ok, diagnostics, schedule}: verdict, diagnostics, schedule. */
 export function CheckAnswer({ answer }) {

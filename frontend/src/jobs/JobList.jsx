@@ -1,12 +1,12 @@
 // The model's jobs (GET /api/models/{id}/jobs), newest first. The list is read again every few
 // seconds (jobs started elsewhere appear); a job that has not finished follows /ws/jobs/{id}.
 import { useEffect, useState } from "react";
-import { api } from "../api.js";
-import { FINISHED, useJob } from "./job.js";
-import { href } from "../router.js";
-import CancelButton from "./CancelButton.jsx";
-import { formatTime } from "./format.js";
-import JobProgress from "./JobProgress.jsx";
+import { api } from "../api";
+import { FINISHED, useJob } from "./job";
+import { href } from "../router";
+import CancelButton from "./CancelButton";
+import { formatTime } from "./format";
+import JobProgress from "./JobProgress";
 
 const REFRESH_MS = 3000;
 

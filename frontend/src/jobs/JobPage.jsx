@@ -1,15 +1,15 @@
 // One job (#/models/ID/jobs/JOB): its state and progress live over /ws/jobs/{id}, why it failed
 // (with the checker's diagnostics when the model did not pass), what it made, and its files.
 import { useEffect, useState } from "react";
-import { api } from "../api.js";
-import { FINISHED, useJob } from "./job.js";
-import { href } from "../router.js";
-import Artifacts from "./Artifacts.jsx";
-import CancelButton from "./CancelButton.jsx";
-import { CheckAnswer } from "./Diagnostics.jsx";
-import { duration, formatTime } from "./format.js";
-import JobProgress from "./JobProgress.jsx";
-import JobResult, { Metrics } from "./JobResult.jsx";
+import { api } from "../api";
+import { FINISHED, useJob } from "./job";
+import { href } from "../router";
+import Artifacts from "./Artifacts";
+import CancelButton from "./CancelButton";
+import { CheckAnswer } from "./Diagnostics";
+import { duration, formatTime } from "./format";
+import JobProgress from "./JobProgress";
+import JobResult, { Metrics } from "./JobResult";
 
 export default function JobPage({ modelId, jobId }) {
   const [job, setJob] = useState(null);

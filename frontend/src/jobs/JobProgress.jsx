@@ -1,6 +1,6 @@
 // A job's state, progress bar and message, as the list and the job's page show them.
-import { FINISHED } from "./job.js";
-import { percent } from "./format.js";
+import { FINISHED } from "./job";
+import { percent } from "./format";
 
 export default function JobProgress({ job }) {
   const value = job.state === "succeeded" ? 100 : percent(job.progress);

@@ -2,9 +2,9 @@
 // per target; build: the compile times; simulate: the metrics; benchmark: the two revisions
 // side by side with means and 95 % intervals over the seeds.
 import { useEffect, useState } from "react";
-import { readText } from "./artifact.js";
-import { CheckAnswer } from "./Diagnostics.jsx";
-import { formatNumber } from "./format.js";
+import { readText } from "./artifact";
+import { CheckAnswer } from "./Diagnostics";
+import { formatNumber } from "./format";
 
 export default function JobResult({ job }) {
   const result = job.result;

@@ -1,7 +1,7 @@
 // A model's jobs (#/models/ID/jobs): start one, the list of them; #/models/ID/jobs/JOB is one job.
-import JobList from "./JobList.jsx";
-import JobPage from "./JobPage.jsx";
-import StartJob from "./StartJob.jsx";
+import JobList from "./JobList";
+import JobPage from "./JobPage";
+import StartJob from "./StartJob";
 import "./jobs.css";
 
 export default function Jobs({ modelId, route }) {

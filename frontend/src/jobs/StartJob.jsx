@@ -2,9 +2,9 @@
 // (default the head of the default branch) and the kind's parameters. The service judges the
 // values; a refusal is shown with the field it names, next to that field.
 import { useEffect, useState } from "react";
-import { api } from "../api.js";
-import { go } from "../router.js";
-import { CONTROLLERS, INITIAL, KINDS, SCENARIOS, TARGETS, jobBody, refusedField, toggleTarget } from "./params.js";
+import { api } from "../api";
+import { go } from "../router";
+import { CONTROLLERS, INITIAL, KINDS, SCENARIOS, TARGETS, jobBody, refusedField, toggleTarget } from "./params";
 
 function revisionLabel(r, head) {
   const message = r.message ? ` ${r.message.split("\n")[0].slice(0, 60)}` : "";

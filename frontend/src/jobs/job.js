@@ -1,7 +1,7 @@
 // A job's state while a page shows it: /ws/jobs/{id} sends it now and at each change until the
 // job has finished; if that socket breaks off early, GET /api/jobs/{id} is polled instead.
 import { useEffect, useState } from "react";
-import { api, socketUrl } from "../api.js";
+import { api, socketUrl } from "../api";
 
 export const FINISHED = new Set(["succeeded", "failed", "cancelled"]); // backend/jobs/service.py TERMINAL
 const POLL_MS = 1000;

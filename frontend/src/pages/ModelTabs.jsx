@@ -1,5 +1,5 @@
 // The tabs of a model's pages: edit, review, jobs.
-import { href } from "../router.js";
+import { href } from "../router";
 
 const TABS = [
   ["edit", "Edit", []],

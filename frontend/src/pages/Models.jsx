@@ -1,7 +1,7 @@
 // The stored models: open one in the editor, or import a model file (YAML or JSON).
 import { useEffect, useState } from "react";
-import { api } from "../api.js";
-import { go, href } from "../router.js";
+import { api } from "../api";
+import { go, href } from "../router";
 
 export default function Models() {
   const [models, setModels] = useState(null);

@@ -1,7 +1,7 @@
 // A processor's code as diff rows: removed lines red, added lines green, with the old and new line
 // numbers. Comments on a line of the new code sit under it; a new line's number opens a form for one.
 import { Fragment, useState } from "react";
-import { CommentForm, Thread } from "./Comments.jsx";
+import { CommentForm, Thread } from "./Comments";
 
 export default function CodeDiff({ processor, rows, comments, onPost }) {
   const [commenting, setCommenting] = useState(null); // the new line a form is open under

@@ -1,7 +1,7 @@
 // Comments on a revision: a thread (author, time, body, what it is anchored to) and the form that
 // adds one, anchored to a processor, a line of its code, a state, or the revision as a whole.
 import { useState } from "react";
-import { anchorText, timeText } from "./format.js";
+import { anchorText, timeText } from "./format";
 
 export function Thread({ comments, showAnchor = false }) {
   if (!comments.length) return null;

@@ -1,9 +1,9 @@
 // The structural diff of two revisions, grouped: processors (with their code diff), states,
 // parameters (old and new value), other fields, and whether only the layout changed. Comments on
 // the head revision sit under the processor, state or code line they are anchored to.
-import CodeDiff, { shownLines } from "./CodeDiff.jsx";
-import { ItemComments } from "./Comments.jsx";
-import { valueText } from "./format.js";
+import CodeDiff, { shownLines } from "./CodeDiff";
+import { ItemComments } from "./Comments";
+import { valueText } from "./format";
 
 const SIGN = { added: "+", removed: "−", changed: "~" };
 

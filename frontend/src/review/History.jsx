@@ -1,7 +1,7 @@
 // The model's revisions, newest first: number, branch, author, message, time, the checker's
 // verdict and the review state; two columns of radio buttons pick the pair to compare.
-import { href } from "../router.js";
-import { checkText, REVIEW_STATES, timeText } from "./format.js";
+import { href } from "../router";
+import { checkText, REVIEW_STATES, timeText } from "./format";
 
 export default function History({ modelId, history, branch, onBranch, base, head, onPick, onMore }) {
   const heads = new Map((history.branches || []).map((b) => [b.head, b.name]));

@@ -1,15 +1,15 @@
 // Team review of a stored model (#/models/ID/review[/BASE]/HEAD): the history to pick two
 // revisions from, their structural diff with the comments anchored in it, and the head's verdict.
 import { useEffect, useMemo, useState } from "react";
-import { api } from "../api.js";
-import { go } from "../router.js";
-import { CommentsPanel } from "./Comments.jsx";
-import { parseRoute, useComparison, useHistory, useRevisionReview } from "./data.js";
-import DiffView from "./DiffView.jsx";
-import { checkText, timeText } from "./format.js";
-import History from "./History.jsx";
-import { diffItems, placeComments } from "./items.js";
-import Verdict from "./Verdict.jsx";
+import { api } from "../api";
+import { go } from "../router";
+import { CommentsPanel } from "./Comments";
+import { parseRoute, useComparison, useHistory, useRevisionReview } from "./data";
+import DiffView from "./DiffView";
+import { checkText, timeText } from "./format";
+import History from "./History";
+import { diffItems, placeComments } from "./items";
+import Verdict from "./Verdict";
 import "./review.css";
 
 /** The model (its head, your role), read again whenever `reloadKey` changes. */

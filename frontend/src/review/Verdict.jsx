@@ -1,7 +1,7 @@
 // The review verdict of a revision: its state and who set it, the verdicts before, and the buttons
 // that set one (the service decides who may: reviewers, owners and admins; its refusal is shown).
 import { useState } from "react";
-import { REVIEW_STATES, timeText } from "./format.js";
+import { REVIEW_STATES, timeText } from "./format";
 
 const VERDICTS = [
   ["approved", "Approve"],

@@ -1,7 +1,7 @@
 // What the review page loads from the service: the history, the two revisions compared and their
 // diff, and the comments and verdict of the head revision. Documents keep their floats (api.js, keepFloats).
 import { useCallback, useEffect, useState } from "react";
-import { api } from "../api.js";
+import { api } from "../api";
 
 const PAGE = 100;
 

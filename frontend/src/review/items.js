@@ -1,6 +1,6 @@
 // The service's diff of two revisions as the items the review shows (processors and states with
 // what changed, code as diff rows), and which comments of the head revision sit under which item.
-import { diffRows, wholeRows } from "./unified.js";
+import { diffRows, wholeRows } from "./unified";
 
 function byName(document, section) {
   const list = Array.isArray(document?.[section]) ? document[section] : [];
