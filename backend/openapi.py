@@ -94,7 +94,16 @@ def write_client(out_dir: Path, app: FastAPI | None = None) -> list[Path]:
         if not tool.exists():
             raise SystemExit(f"{tool} is missing: run `npm ci` in frontend/ (make frontend does)")
         subprocess.run(
-            [str(tool), str(spec), "--output", str(schema_ts), "--enum-values", "--root-types"],
+            [
+                str(tool),
+                str(spec),
+                "--output",
+                str(schema_ts),
+                "--enum-values",
+                "--root-types",
+                "--default-non-nullable",
+                "false",
+            ],
             check=True,
             capture_output=True,
             cwd=FRONTEND,

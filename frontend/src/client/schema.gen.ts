@@ -614,7 +614,7 @@ export interface components {
              * @default private
              * @enum {string}
              */
-            visibility: "private" | "users";
+            visibility?: "private" | "users";
         };
         /** Body_import_revision_api_models__model_id__revisions_import_post */
         Body_import_revision_api_models__model_id__revisions_import_post: {
@@ -672,7 +672,7 @@ export interface components {
              * @description echoed in the answer
              * @default null
              */
-            seq: number | null;
+            seq?: number | null;
         };
         /** CommentCreate */
         CommentCreate: {
@@ -782,7 +782,7 @@ export interface components {
              * @description echoed in the answer
              * @default null
              */
-            seq: number | null;
+            seq?: number | null;
         };
         /** FieldChange */
         FieldChange: {
@@ -810,7 +810,7 @@ export interface components {
              * @description the source's wall clock (Unix seconds)
              * @default null
              */
-            sent: number | null;
+            sent?: number | null;
             /**
              * Seq
              * @description counts the run's frames from 0 with no gaps
@@ -846,7 +846,7 @@ export interface components {
              * @default error
              * @constant
              */
-            type: "error";
+            type?: "error";
         };
         /**
          * IngestFrame
@@ -860,7 +860,7 @@ export interface components {
              * @description the source's wall clock (Unix seconds)
              * @default null
              */
-            sent: number | null;
+            sent?: number | null;
             /**
              * States
              * @description per robot its values, or null when not on the field
@@ -1068,7 +1068,7 @@ export interface components {
              * Message
              * @default
              */
-            message: string;
+            message?: string;
             /**
              * Name
              * @description Defaults to the document's `name`.
@@ -1079,7 +1079,7 @@ export interface components {
              * @default private
              * @enum {string}
              */
-            visibility: "private" | "users";
+            visibility?: "private" | "users";
         };
         /**
          * ModelDetail
@@ -1151,7 +1151,7 @@ export interface components {
              * Class
              * @default null
              */
-            class: string | null;
+            class?: string | null;
             /** Name */
             name: string;
             /**
@@ -1159,18 +1159,18 @@ export interface components {
              * @description its first column; default: after the previous
              * @default null
              */
-            offset: number | null;
+            offset?: number | null;
             /**
              * Range
              * @default null
              */
-            range: number[] | null;
+            range?: number[] | null;
             /**
              * Size
              * @description columns it takes; default 1
              * @default null
              */
-            size: number | null;
+            size?: number | null;
         } & {
             [key: string]: unknown;
         };
@@ -1272,7 +1272,7 @@ export interface components {
              * Comment
              * @default
              */
-            comment: string;
+            comment?: string;
             /**
              * State
              * @enum {string}
@@ -1315,7 +1315,7 @@ export interface components {
              * Message
              * @default
              */
-            message: string;
+            message?: string;
         };
         /** RevisionPublic */
         RevisionPublic: {
@@ -1398,23 +1398,23 @@ export interface components {
         /** RobotDescription */
         RobotDescription: {
             /** @default null */
-            monitor: components["schemas"]["MonitorTable"] | null;
+            monitor?: components["schemas"]["MonitorTable"] | null;
             /**
              * Name
              * @default null
              */
-            name: string | null;
+            name?: string | null;
             /**
              * Team
              * @default null
              */
-            team: string | number | null;
+            team?: string | number | null;
             /**
              * Width
              * @description values per cycle; default: the monitor table's length
              * @default null
              */
-            width: number | null;
+            width?: number | null;
         } & {
             [key: string]: unknown;
         };
@@ -1439,7 +1439,7 @@ export interface components {
              * @description seconds per cycle
              * @default null
              */
-            cycle: number | null;
+            cycle?: number | null;
             /** Robots */
             robots: components["schemas"]["RobotDescription"][];
         } & {
@@ -1567,7 +1567,7 @@ export interface components {
              * Is Admin
              * @default false
              */
-            is_admin: boolean;
+            is_admin?: boolean;
             /** Name */
             name: string;
             /** Password */
