@@ -5,9 +5,10 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
 FRONTEND := frontend/dist/index.html
+NODE_MODULES := frontend/node_modules/.installed
 CHROMIUM := /usr/bin/chromium
 
-.PHONY: install frontend browser run test lint regen bench
+.PHONY: install frontend browser run test lint regen client bench
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || python3 -m venv $(VENV)
@@ -17,10 +18,15 @@ $(STAMP): pyproject.toml
 
 install: $(STAMP)
 
-# The browser IDE, built into frontend/dist (served at / by the service); npm ci: the lock file's versions.
-$(FRONTEND): frontend/package.json frontend/package-lock.json frontend/index.html frontend/vite.config.ts $(shell find frontend/src -type f)
+# The browser IDE's packages (npm ci: the lock file's versions).
+$(NODE_MODULES): frontend/package.json frontend/package-lock.json
 	@command -v npm >/dev/null || { echo "make: the browser IDE needs Node.js 20.19+ and npm (https://nodejs.org)"; exit 1; }
-	cd frontend && npm ci --no-audit --no-fund --loglevel=error && npm run build --silent
+	cd frontend && npm ci --no-audit --no-fund --loglevel=error
+	touch $(NODE_MODULES)
+
+# The browser IDE, built into frontend/dist (served at / by the service).
+$(FRONTEND): $(NODE_MODULES) frontend/index.html frontend/vite.config.ts frontend/tsconfig.json $(shell find frontend/src -type f)
+	cd frontend && npm run build --silent
 	touch $(FRONTEND)
 
 frontend: $(FRONTEND)
@@ -36,15 +42,20 @@ run: install frontend
 test: install frontend browser
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
+	cd frontend && npm run --silent typecheck && npm run --silent lint && npm test --silent
 	$(BIN)/pytest
 
 lint: install
 	$(BIN)/ruff check --fix .
 	$(BIN)/ruff format .
 
-# Regenerate the committed golden outputs.
-regen: install
+# Regenerate the committed generated files: the golden outputs and the browser's client.
+regen: install client
 	$(PY) -m tests.golden.regen
+
+# The browser's client from the service's OpenAPI schema (frontend/src/client/*.gen.ts).
+client: install $(NODE_MODULES)
+	$(PY) -m backend.openapi
 
 bench: install
 	$(BIN)/dd-designer bench check

@@ -10,6 +10,7 @@ import yaml
 from websockets.exceptions import ConnectionClosed
 from websockets.sync.client import connect
 
+from backend.messages import LiveAnswer
 from tests.backend.conftest import examples_dir
 from tests.backend.live_server import LiveServer, token_for
 
@@ -40,8 +41,11 @@ def live(server, model_id: int, token: str | None):
 
 
 def ask(ws, message) -> dict:
+    """Send `message`, return the answer; every answer fits backend.messages.LiveAnswer."""
     ws.send(message if isinstance(message, str) else json.dumps(message))
-    return json.loads(ws.recv(timeout=30))
+    answer = json.loads(ws.recv(timeout=30))
+    LiveAnswer.model_validate(answer)
+    return answer
 
 
 def test_a_good_draft_is_ok_with_its_schedule_a_broken_one_gets_diagnostics(server, setup, keeper):

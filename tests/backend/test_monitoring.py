@@ -15,6 +15,7 @@ import yaml
 from websockets.exceptions import ConnectionClosed
 from websockets.sync.client import connect
 
+from backend.messages import RunMessage
 from backend.monitoring.hub import QUEUE_FRAMES, RunHub
 from backend.monitoring.source import MonitorSource
 from tests.backend.conftest import examples_dir
@@ -108,6 +109,8 @@ def test_fast_client_gets_every_frame_slow_client_gets_drops_counted(server, app
     for watcher in (fast, slow):
         assert watcher.messages[0] == {"type": "describe", "run": "bench-run", "description": DESCRIPTION}
         assert watcher.messages[-1] == {"type": "end", "run": "bench-run", "frames": n_frames}
+        # Each message fits the model the browser's types are generated from (backend/messages.py).
+        assert all(RunMessage.model_validate(m).root.type == m["type"] for m in watcher.messages)
 
     # The fast client: every frame, in order, nothing dropped, values intact.
     got = fast.frames()
