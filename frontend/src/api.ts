@@ -115,13 +115,13 @@ export async function api(path: string, options: LegacyOptions = {}): Promise<an
   const init: RequestInit = {
     method,
     headers: json ? { "Content-Type": "application/json" } : {},
-    body: json ? JSON.stringify(body) : (body as FormData | undefined),
+    body: json ? JSON.stringify(body) : body,
     signal: signal ?? null,
     credentials: "same-origin",
   };
   const response = await reachService(new Request(`/api${path}`, init));
   const text = await response.text();
-  let data: unknown = null;
+  let data: unknown;
   try {
     data = text ? (keepFloats ? parseKeepingFloats(text) : JSON.parse(text)) : null;
   } catch {
