@@ -1,19 +1,42 @@
 // The model's revisions, newest first: number, branch, author, message, time, the checker's
 // verdict and the review state; two columns of radio buttons pick the pair to compare.
-import { href } from "../router";
-import { checkText, REVIEW_STATES, timeText } from "./format";
+import { Link } from "react-router";
+import { path } from "../routes";
+import { checkText, timeText } from "./format";
+import styles from "./History.module.css";
+import { isBranchHead } from "./revisionList";
+import ReviewStateBadge from "./ReviewStateBadge";
+import type { HistoryAnswer } from "./service";
 
-export default function History({ modelId, history, branch, onBranch, base, head, onPick, onMore }) {
-  const heads = new Map((history.branches || []).map((b) => [b.head, b.name]));
+interface HistoryProps {
+  modelId: number;
+  history: HistoryAnswer;
+  /** The branch shown, "" for all. */
+  branch: string;
+  onBranch: (branch: string) => void;
+  base: number | null;
+  head: number | null;
+  onPick: (base: number | null, head: number | null) => void;
+  onMore: () => void;
+}
+
+export default function History({ modelId, history, branch, onBranch, base, head, onPick, onMore }: HistoryProps) {
+  const rowClass = (id: number) => (id === head ? styles.pickedHead : id === base ? styles.pickedBase : undefined);
   return (
-    <section className="rv-history" data-testid="history">
-      <div className="rv-row">
+    <section className={styles.history} data-testid="history">
+      <div className={styles.row}>
         <h3>History</h3>
         <label>
           branch{" "}
-          <select aria-label="Branch" value={branch} onChange={(e) => onBranch(e.target.value)}>
+          <select
+            aria-label="Branch"
+            value={branch}
+            onChange={(e) => {
+              onBranch(e.target.value);
+            }}
+          >
             <option value="">all branches</option>
-            {(history.branches || []).map((b) => (
+            {history.branches.map((b) => (
               <option key={b.name} value={b.name}>
                 {b.name}
               </option>
@@ -27,8 +50,8 @@ export default function History({ modelId, history, branch, onBranch, base, head
           The history cannot be loaded: {history.error}
         </p>
       )}
-      <div className="rv-history-scroll">
-        <table className="rv-revisions">
+      <div className={styles.scroll}>
+        <table className={styles.revisions}>
           <thead>
             <tr>
               <th title="base">base</th>
@@ -44,18 +67,16 @@ export default function History({ modelId, history, branch, onBranch, base, head
           </thead>
           <tbody>
             {history.revisions.map((r) => (
-              <tr
-                key={r.id}
-                data-testid={`revision-${r.id}`}
-                className={r.id === head ? "rv-picked-head" : r.id === base ? "rv-picked-base" : ""}
-              >
+              <tr key={r.id} data-testid={`revision-${r.id}`} className={rowClass(r.id)}>
                 <td>
                   <input
                     type="radio"
                     name="base"
                     aria-label={`base ${r.id}`}
                     checked={r.id === base}
-                    onChange={() => onPick(r.id, head)}
+                    onChange={() => {
+                      onPick(r.id, head);
+                    }}
                   />
                 </td>
                 <td>
@@ -64,24 +85,26 @@ export default function History({ modelId, history, branch, onBranch, base, head
                     name="head"
                     aria-label={`head ${r.id}`}
                     checked={r.id === head}
-                    onChange={() => onPick(base, r.id)}
+                    onChange={() => {
+                      onPick(base, r.id);
+                    }}
                   />
                 </td>
                 <td>
-                  <a href={href("models", modelId, "review", r.id)}>{r.id}</a>
+                  <Link to={path("models", modelId, "review", r.id)}>{r.id}</Link>
                 </td>
                 <td>
                   {r.branch}
-                  {heads.get(r.id) === r.branch && <span className="rv-head-mark"> head</span>}
+                  {isBranchHead(r, history.branches) && <span className={styles.headMark}> head</span>}
                 </td>
                 <td>{r.author ?? "—"}</td>
-                <td className="rv-message">{r.message || <span className="muted">(no message)</span>}</td>
-                <td className="rv-time">{timeText(r.created_at)}</td>
-                <td className={r.ok === false ? "error" : r.ok ? "rv-ok" : "muted"} data-testid="check-cell">
+                <td className={styles.message}>{r.message || <span className="muted">(no message)</span>}</td>
+                <td className={styles.time}>{timeText(r.created_at)}</td>
+                <td className={r.ok === false ? "error" : r.ok ? styles.ok : "muted"} data-testid="check-cell">
                   {checkText(r.ok)}
                 </td>
                 <td data-testid="review-cell">
-                  <span className={`rv-state rv-state-${r.review_state}`}>{REVIEW_STATES[r.review_state]}</span>
+                  <ReviewStateBadge state={r.review_state} />
                 </td>
               </tr>
             ))}
