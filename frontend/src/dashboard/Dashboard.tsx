@@ -3,12 +3,17 @@
 import RunList from "./RunList";
 import RunView from "./RunView";
 import StartSimulation from "./StartSimulation";
-import "./dashboard.css";
+import styles from "./Dashboard.module.css";
 
-export default function Dashboard({ run }) {
+interface Props {
+  /** The run to watch; null: the list of runs and the start form. */
+  run: string | null;
+}
+
+export default function Dashboard({ run }: Props) {
   if (run) return <RunView key={run} name={run} />;
   return (
-    <div className="page dd-dashboard">
+    <div className={styles.dashboard}>
       <RunList />
       <StartSimulation />
     </div>

@@ -1,13 +1,20 @@
 // beTee's view of a behavior system (paper section 5): one bar per activation, 0..1, so that
 // one sees at a glance which behaviors are active and how smoothly they hand over.
-import "./dashboard.css";
+import { round } from "./format";
+import type { TracedState } from "./states";
+import styles from "./ActivationBars.module.css";
 
-/** `values`: one number (or null: the robot is not on the field) per state of `states`. */
-export default function ActivationBars({ states, values }) {
+interface Props {
+  states: readonly TracedState[];
+  /** One number (or null: the robot is not on the field) per state of `states`. */
+  values: readonly (number | null)[];
+}
+
+export default function ActivationBars({ states, values }: Props) {
   if (!states.length) return <p className="muted">This robot has no activations.</p>;
   return (
     <ul
-      className="dd-bars"
+      className={styles.bars}
       aria-label="activations"
       data-values={values.map((v) => (v === null ? "-" : round(v))).join(" ")}
     >
@@ -16,9 +23,9 @@ export default function ActivationBars({ states, values }) {
         const shown = v === null ? null : Math.min(1, Math.max(0, v));
         return (
           <li key={s.name}>
-            <span className="dd-bar-name">{s.name}</span>
+            <span className={styles.name}>{s.name}</span>
             <span
-              className="dd-bar"
+              className={styles.bar}
               role="meter"
               aria-label={s.name}
               aria-valuemin={0}
@@ -27,17 +34,12 @@ export default function ActivationBars({ states, values }) {
               data-testid={`bar-${s.name}`}
               data-value={v === null ? "" : round(v)}
             >
-              <span className="dd-bar-fill" style={{ width: `${(shown ?? 0) * 100}%` }} />
+              <span className={styles.fill} style={{ width: `${(shown ?? 0) * 100}%` }} />
             </span>
-            <span className="dd-bar-value">{v === null ? "–" : v.toFixed(2)}</span>
+            <span className={styles.value}>{v === null ? "–" : v.toFixed(2)}</span>
           </li>
         );
       })}
     </ul>
   );
-}
-
-/** Three decimals: what a test and a screen reader need, without float noise. */
-export function round(v) {
-  return Math.round(v * 1000) / 1000;
 }

@@ -1,16 +1,17 @@
 // #/monitor/NAME: one live run, beTee style (paper section 5): per robot the activations as bars
 // and a time plot of the states picked; the frame counter, simulated time, frames dropped, the end.
 import { useEffect } from "react";
-import { href } from "../router";
-import { FINISHED, jobOfRun, useJob } from "../jobs/job";
+import { Link } from "react-router";
+import { FINISHED, isFailure, jobOfRun, useJob } from "../jobs/job";
+import { path } from "../routes";
 import JobStatus from "./JobStatus";
 import RobotPanel from "./RobotPanel";
-import { useRunStream } from "./stream";
-import "./dashboard.css";
+import { useRunStream, type RunStatus } from "./stream";
+import styles from "./RunView.module.css";
 
 const RETRY_MS = 1000;
 
-const STATUS = {
+const STATUS: Record<RunStatus, string> = {
   connecting: "connecting",
   waiting: "waiting for the run to start",
   live: "live",
@@ -18,32 +19,40 @@ const STATUS = {
   closed: "closed",
 };
 
-export default function RunView({ name }) {
+interface Props {
+  /** The run's name: /ws/runs/{name}. */
+  name: string;
+}
+
+export default function RunView({ name }: Props) {
   const [stream, reconnect] = useRunStream(name);
   const jobId = jobOfRun(name);
   const job = useJob(jobId);
   // A job's run that is not there (yet, or any more while the job is still queued or running):
   // try again, since the job opens it (backend/api/routes/jobs.py) and may be slow to stream.
-  const jobGoesOn = jobId !== null && (job === null || (!job.failure && !FINISHED.has(job.state)));
-  const notThere = stream?.status === "closed" && stream.closed?.code === 4404;
+  const jobGoesOn = jobId !== null && (job === null || (!isFailure(job) && !FINISHED.has(job.state)));
+  const notThere = stream.status === "closed" && stream.closed?.code === 4404;
   const retrying = notThere && jobGoesOn;
   useEffect(() => {
     if (!retrying) return undefined;
     const timer = setTimeout(reconnect, RETRY_MS);
-    return () => clearTimeout(timer);
+    return () => {
+      clearTimeout(timer);
+    };
   }, [retrying, reconnect, stream]);
 
-  if (!stream) return null;
-  const status = retrying ? "waiting" : stream.status;
+  const status: RunStatus = retrying ? "waiting" : stream.status;
+  const { frames, time, droppedTotal, latency } = stream.counters;
   const endedEarly = stream.status === "ended" && !stream.robots;
+  const { robots, history } = stream;
 
   return (
-    <div className="page dd-run">
+    <div className={styles.run}>
       <p>
-        <a href={href("monitor")}>← all runs</a>
+        <Link to={path("monitor")}>← all runs</Link>
       </p>
       <h2>Run {name}</h2>
-      <dl className="dd-stats">
+      <dl className={styles.stats}>
         <div>
           <dt>status</dt>
           <dd data-testid="run-status" data-status={status}>
@@ -52,30 +61,32 @@ export default function RunView({ name }) {
         </div>
         <div>
           <dt>frames</dt>
-          <dd data-testid="run-frames">{stream.frames}</dd>
+          <dd data-testid="run-frames">{frames}</dd>
         </div>
         <div>
           <dt>simulated time</dt>
-          <dd data-testid="run-time">{stream.time === null ? "–" : `${stream.time.toFixed(2)} s`}</dd>
+          <dd data-testid="run-time">{time === null ? "–" : `${time.toFixed(2)} s`}</dd>
         </div>
         <div>
           <dt>dropped</dt>
           <dd data-testid="run-dropped" title="frames the service dropped because this page read too slowly">
-            {stream.droppedTotal}
+            {droppedTotal}
           </dd>
         </div>
-        {stream.latency !== null && (
+        {latency !== null && (
           <div>
             <dt>latency</dt>
-            <dd title="from the simulation step (the source's clock) to this page (this computer's clock)">{Math.round(stream.latency * 1000)} ms</dd>
+            <dd title="from the simulation step (the source's clock) to this page (this computer's clock)">
+              {Math.round(latency * 1000)} ms
+            </dd>
           </div>
         )}
       </dl>
       {jobId !== null && <JobStatus id={jobId} job={job} />}
       {stream.status === "closed" && !retrying && (
-        <div className="dd-closed">
+        <div className={styles.closed}>
           <p className="error" role="alert" data-testid="run-error">
-            {stream.closed.text}
+            {stream.closed?.text}
           </p>
           <button type="button" onClick={reconnect}>
             Reconnect
@@ -86,19 +97,13 @@ export default function RunView({ name }) {
         <p data-testid="run-end">
           {endedEarly
             ? `The run ${name} ended before it started.`
-            : `The run ${name} has ended after ${stream.frames} frames.`}
+            : `The run ${name} has ended after ${frames} frames.`}
         </p>
       )}
-      {stream.robots && (
-        <div className="dd-robots">
-          {stream.robots.map((robot, i) => (
-            <RobotPanel
-              key={`${i}:${robot.name}`}
-              robot={robot}
-              index={i}
-              history={stream.history}
-              version={stream.version}
-            />
+      {robots && history && (
+        <div className={styles.robots}>
+          {robots.map((robot, i) => (
+            <RobotPanel key={`${i}:${robot.name}`} robot={robot} index={i} history={history} />
           ))}
         </div>
       )}

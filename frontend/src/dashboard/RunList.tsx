@@ -1,30 +1,31 @@
 // The live runs (GET /api/runs), read again every few seconds; each opens its run view.
 import { useEffect, useState } from "react";
-import { api } from "../api";
-import { href } from "../router";
-import "./dashboard.css";
+import { Link } from "react-router";
+import { client, ok, type Schemas } from "../api";
+import { path } from "../routes";
+import styles from "./RunList.module.css";
 
 const REFRESH_MS = 3000;
 
 export default function RunList() {
-  const [runs, setRuns] = useState(null);
-  const [error, setError] = useState(null);
+  const [runs, setRuns] = useState<Schemas["RunPublic"][] | null>(null);
+  const [error, setError] = useState<string | null>(null);
 
   useEffect(() => {
     let stopped = false;
     let timer = 0;
     const load = async () => {
       try {
-        const listed = await api("/runs");
+        const listed = await ok(client.GET("/api/runs"));
         if (stopped) return;
         setRuns(listed);
         setError(null);
       } catch (e) {
-        if (!stopped) setError(e.message);
+        if (!stopped) setError(e instanceof Error ? e.message : String(e));
       }
-      if (!stopped) timer = setTimeout(load, REFRESH_MS);
+      if (!stopped) timer = window.setTimeout(() => void load(), REFRESH_MS);
     };
-    load();
+    void load();
     return () => {
       stopped = true;
       clearTimeout(timer);
@@ -32,7 +33,7 @@ export default function RunList() {
   }, []);
 
   return (
-    <section className="dd-runs" aria-label="live runs">
+    <section className={styles.runs} aria-label="live runs">
       <h2>Live runs</h2>
       {error && (
         <p className="error" role="alert">
@@ -57,7 +58,7 @@ export default function RunList() {
             {runs.map((run) => (
               <tr key={run.name}>
                 <td>
-                  <a href={href("monitor", run.name)}>{run.name}</a>
+                  <Link to={path("monitor", run.name)}>{run.name}</Link>
                 </td>
                 <td>{run.live ? run.source : `${run.source}, waiting for its source`}</td>
                 <td>{run.robots}</td>
