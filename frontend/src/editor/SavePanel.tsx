@@ -1,17 +1,32 @@
 // Saving the draft as a revision: a message and Save; when someone else saved first (409), what
 // happened, and the two ways on: keep the draft on a new branch, or load their head instead.
-import { useState } from "react";
+import { useState, type SyntheticEvent } from "react";
+import type { Schemas } from "../api";
+import styles from "./SavePanel.module.css";
 
-export default function SavePanel({ dirty, busy, base, branch, notice, error, conflict, onSave, onLoadHead }) {
+interface Props {
+  dirty: boolean;
+  busy: boolean;
+  base: number | null;
+  branch: string | null;
+  notice: string | null;
+  error: string | null;
+  conflict: Schemas["Conflict"] | null;
+  /** Save with `message` (on a new branch, if named); true once stored. */
+  onSave: (message: string, branch?: string) => Promise<boolean>;
+  onLoadHead: () => Promise<void>;
+}
+
+export default function SavePanel({ dirty, busy, base, branch, notice, error, conflict, onSave, onLoadHead }: Props) {
   const [message, setMessage] = useState("");
   const [branchName, setBranchName] = useState("");
   const [confirming, setConfirming] = useState(false);
 
-  const save = async (event) => {
+  const save = async (event: SyntheticEvent) => {
     event.preventDefault();
     if (await onSave(message)) setMessage("");
   };
-  const saveBranch = async (event) => {
+  const saveBranch = async (event: SyntheticEvent) => {
     event.preventDefault();
     if (await onSave(message, branchName.trim())) {
       setMessage("");
@@ -24,8 +39,8 @@ export default function SavePanel({ dirty, busy, base, branch, notice, error, co
   };
 
   return (
-    <div className="dd-save" data-testid="save-panel">
-      <form className="dd-save-row" onSubmit={save}>
+    <div className={styles.save} data-testid="save-panel">
+      <form className={styles.row} onSubmit={(event) => void save(event)}>
         <span className="muted" data-testid="base">
           revision {base}
           {branch ? ` on branch ${branch}` : ""}
@@ -35,13 +50,15 @@ export default function SavePanel({ dirty, busy, base, branch, notice, error, co
           aria-label="Save message"
           placeholder="What changed?"
           value={message}
-          onChange={(e) => setMessage(e.target.value)}
+          onChange={(e) => {
+            setMessage(e.target.value);
+          }}
         />
         <button type="submit" className="primary" disabled={busy}>
           Save
         </button>
         {notice && (
-          <span className="dd-ok" role="status">
+          <span className={styles.ok} role="status">
             {notice}
           </span>
         )}
@@ -52,34 +69,40 @@ export default function SavePanel({ dirty, busy, base, branch, notice, error, co
         )}
       </form>
       {conflict && (
-        <div className="dd-conflict" role="alert" data-testid="conflict">
+        <div className={styles.conflict} role="alert" data-testid="conflict">
           <p>
             The model changed meanwhile: branch {conflict.branch} moved on to revision {conflict.head.id}
             {conflict.head.author ? ` by ${conflict.head.author}` : ""}
             {conflict.head.message ? ` (“${conflict.head.message}”)` : ""}. Your draft was not stored; it is still
             here.
           </p>
-          <form className="dd-save-row" onSubmit={saveBranch}>
+          <form className={styles.row} onSubmit={(event) => void saveBranch(event)}>
             <input
               aria-label="Branch name"
               placeholder="new branch name"
               value={branchName}
-              onChange={(e) => setBranchName(e.target.value)}
+              onChange={(e) => {
+                setBranchName(e.target.value);
+              }}
             />
             <button type="submit" disabled={busy || !branchName.trim()}>
               Save as branch
             </button>
             {!confirming ? (
-              <button type="button" onClick={() => setConfirming(true)} disabled={busy}>
+              <button type="button" onClick={() => {
+                  setConfirming(true);
+                }} disabled={busy}>
                 Load head
               </button>
             ) : (
-              <span className="dd-confirm">
+              <span>
                 Discard your draft and load revision {conflict.head.id}?{" "}
-                <button type="button" onClick={loadHead}>
+                <button type="button" onClick={() => void loadHead()}>
                   Discard draft
                 </button>{" "}
-                <button type="button" onClick={() => setConfirming(false)}>
+                <button type="button" onClick={() => {
+                    setConfirming(false);
+                  }}>
                   Keep draft
                 </button>
               </span>

@@ -1,0 +1,339 @@
+// The node editor of a stored model: the hypergraph of the draft, the selected processor's code,
+// live validation of every change, and saving as a new revision. The draft lives here and only
+// here changes; nothing but "Load head" (after asking) ever replaces it.
+import { useCallback, useEffect, useMemo, useRef, useState } from "react";
+import { client, okKeepingFloats, type Schemas } from "../api";
+import { DiagnosticTable, ScheduleList } from "../check/Diagnostics";
+import { useLeaveGuard } from "../routes";
+import { StatusLine } from "./CheckPanel";
+import {
+  actuatorsOf,
+  findProcessor,
+  findState,
+  isMapping,
+  sensorsOf,
+  textOf,
+  type ModelDocument,
+  type PlatformDocument,
+} from "./document";
+import * as edits from "./edits";
+import type { EditorEdge, EditorNode, ConnectionEdit } from "./graph";
+import GraphView, { type Selection } from "./GraphView";
+import { useLiveCheck } from "./live";
+import { nameProblem } from "./names";
+import ProcessorPanel from "./ProcessorPanel";
+import SavePanel from "./SavePanel";
+import { useSaving } from "./saving";
+import StatePanel, { type StateInfo } from "./StatePanel";
+import StructurePanel from "./StructurePanel";
+import styles from "./Editor.module.css";
+import side from "./SidePanel.module.css";
+
+const LEAVE_QUESTION = "Leave the editor? Your unsaved changes are lost.";
+
+/** The platform a document names (the service's copy), or the inline one it carries. */
+async function platformOf(document: ModelDocument, signal: AbortSignal): Promise<PlatformDocument | null> {
+  if (isMapping(document.platform)) return document.platform;
+  if (typeof document.platform !== "string") return null;
+  const platform = await okKeepingFloats<Schemas["PlatformPublic"]>(
+    client.GET("/api/platforms/{name}", { params: { path: { name: document.platform } }, parseAs: "text", signal }),
+  );
+  return platform.document;
+}
+
+function stateInfo(draft: ModelDocument, platform: PlatformDocument | null, name: string): StateInfo {
+  const declared = findState(draft, name);
+  if (declared) return { cls: String(declared.class), actuator: textOf(declared, "actuator") };
+  if (sensorsOf(platform).some((s) => s.name === name)) return { cls: "sensor" };
+  if (actuatorsOf(platform).some((a) => a.name === name)) return { cls: "actuator" };
+  return { cls: "unknown" };
+}
+
+/** Leaving with unsaved changes asks first: closing or reloading the page (the browser asks), or
+ * another route of the app (a link, the Back button: useLeaveGuard). */
+function useLeaveWarning(dirty: boolean) {
+  useLeaveGuard(dirty, LEAVE_QUESTION);
+  useEffect(() => {
+    if (!dirty) return undefined;
+    const unload = (event: BeforeUnloadEvent) => {
+      event.preventDefault();
+    };
+    window.addEventListener("beforeunload", unload);
+    return () => {
+      window.removeEventListener("beforeunload", unload);
+    };
+  }, [dirty]);
+}
+
+const message = (e: unknown) => (e instanceof Error ? e.message : String(e));
+
+export default function Editor({ modelId }: { modelId: number }) {
+  const [model, setModel] = useState<Schemas["ModelDetail"] | null>(null);
+  const [platform, setPlatform] = useState<PlatformDocument | null>(null);
+  const [loadError, setLoadError] = useState<string | null>(null);
+  const [draft, setDraft] = useState<ModelDocument | null>(null);
+  const draftRef = useRef<ModelDocument | null>(null);
+  const [selection, setSelection] = useState<Selection | null>(null);
+  const [codeKey, setCodeKey] = useState(0); // a new one re-creates the code editor: the draft was replaced
+  const [allSensors, setAllSensors] = useState(false);
+  const [reveal, setReveal] = useState<Schemas["Diagnostic"] | null>(null); // whose place the code editor shows
+
+  const replaceDraft = useCallback((document: ModelDocument) => {
+    draftRef.current = document;
+    setDraft(document);
+    setCodeKey((k) => k + 1);
+  }, []);
+  const saving = useSaving(modelId, draftRef, replaceDraft);
+  const { loaded: savedAs } = saving;
+  const { client: live, check, setCheck, connection, error: liveError, sent, overtaken } = useLiveCheck(
+    modelId,
+    model !== null,
+    draftRef,
+  );
+
+  useEffect(() => {
+    const request = new AbortController();
+    void (async () => {
+      try {
+        const detail = await okKeepingFloats<Schemas["ModelDetail"]>(
+          client.GET("/api/models/{model_id}", {
+            params: { path: { model_id: modelId } },
+            parseAs: "text",
+            signal: request.signal,
+          }),
+        );
+        let found: PlatformDocument | null = null;
+        try {
+          found = await platformOf(detail.document, request.signal);
+        } catch (e) {
+          if (!request.signal.aborted) setLoadError(`the platform: ${message(e)}`);
+        }
+        if (request.signal.aborted) return;
+        setPlatform(found);
+        setCheck(detail.check);
+        replaceDraft(detail.document);
+        savedAs(detail.revision.id, detail.document);
+        setModel(detail);
+      } catch (e) {
+        if (!request.signal.aborted) setLoadError(message(e));
+      }
+    })();
+    return () => {
+      request.abort();
+    };
+  }, [modelId, replaceDraft, savedAs, setCheck]);
+
+  /** A structural change: the whole draft goes to the checker. */
+  const change = useCallback(
+    (edit: (draft: ModelDocument) => ModelDocument) => {
+      if (draftRef.current === null) return;
+      const next = edit(draftRef.current);
+      if (next === draftRef.current) return;
+      draftRef.current = next;
+      setDraft(next);
+      live.current?.sendDocument();
+    },
+    [live],
+  );
+  const onMoved = useCallback((positions: Record<string, edits.Point>) => {
+    if (draftRef.current === null) return;
+    const next = edits.setPositions(draftRef.current, positions); // positions need no check
+    draftRef.current = next;
+    setDraft(next);
+  }, []);
+  const onCode = useCallback(
+    (name: string, code: string) => {
+      if (draftRef.current === null) return;
+      const next = edits.setCode(draftRef.current, name, code);
+      draftRef.current = next;
+      setDraft(next);
+      live.current?.sendCode(name, code);
+    },
+    [live],
+  );
+  /** Rename processor or state `from` (`type`) to `to`: why not, or null once it is done. */
+  const onRename = useCallback(
+    (type: Selection["type"], from: string, to: string): string | null => {
+      if (to === from || draftRef.current === null) return null;
+      const why = nameProblem(to, draftRef.current, platform, { processor: type === "processor" });
+      if (why) return why;
+      change((d) => (type === "processor" ? edits.renameProcessor : edits.renameState)(d, from, to));
+      setSelection({ type, name: to });
+      setReveal(null);
+      return null;
+    },
+    [change, platform],
+  );
+  const onEdit = useCallback(
+    (edit: ConnectionEdit) => {
+      change((d) => ("read" in edit ? edits.addRead(d, ...edit.read) : edits.addWrite(d, ...edit.write)));
+    },
+    [change],
+  );
+  const onDelete = useCallback(
+    ({ nodes, edges }: { nodes: EditorNode[]; edges: EditorEdge[] }) => {
+      change((d) => {
+        let next = d;
+        for (const e of edges) {
+          if (e.data?.kind === "read") next = edits.removeRead(next, e.data.processor, e.data.entry);
+          if (e.data?.kind === "write") next = edits.removeWrite(next, e.data.processor, e.data.entry);
+        }
+        for (const n of nodes) {
+          next = n.type === "processor" ? edits.removeProcessor(next, n.data.name) : edits.removeState(next, n.data.name);
+        }
+        return next;
+      });
+      if (nodes.length) setSelection(null);
+    },
+    [change],
+  );
+
+  const draftText = useMemo(() => (draft ? JSON.stringify(draft) : null), [draft]);
+  const dirty = draftText !== null && draftText !== saving.savedText;
+  useLeaveWarning(dirty);
+
+  if (!model || !draft) {
+    return loadError ? (
+      <div className={`${styles.page} error`} role="alert">
+        Model {modelId}: {loadError}
+      </div>
+    ) : (
+      <div className={`${styles.page} muted`}>Loading model {modelId}…</div>
+    );
+  }
+
+  const diagnostics = check?.diagnostics ?? [];
+  const processor = selection?.type === "processor" ? findProcessor(draft, selection.name) : undefined;
+  const state = selection?.type === "state" ? selection.name : null;
+
+  return (
+    <div className={styles.editor} data-testid="editor">
+      <header className={styles.bar}>
+        <h2>{model.name}</h2>
+        <SavePanel
+          dirty={dirty}
+          busy={saving.status.busy}
+          base={saving.base}
+          branch={saving.branch}
+          notice={saving.status.notice}
+          error={saving.status.error}
+          conflict={saving.status.conflict}
+          onSave={saving.save}
+          onLoadHead={async () => {
+            if (await saving.loadHead(model.default_branch)) live.current?.sendDocument();
+          }}
+        />
+        <label className={styles.toggle}>
+          <input
+            type="checkbox"
+            checked={allSensors}
+            onChange={(e) => {
+              setAllSensors(e.target.checked);
+            }}
+          />{" "}
+          all sensors
+        </label>
+      </header>
+      <StatusLine check={check} connection={connection} sent={sent} overtaken={overtaken} error={liveError ?? loadError} />
+      <div className={styles.body}>
+        <GraphView
+          draft={draft}
+          platform={platform}
+          check={check}
+          allSensors={allSensors}
+          selection={selection}
+          onSelect={setSelection}
+          onEdit={onEdit}
+          onDelete={onDelete}
+          onMoved={onMoved}
+        />
+        <aside className={side.side}>
+          {processor && (
+            <ProcessorPanel
+              key={processor.name}
+              processor={processor}
+              codeKey={codeKey}
+              diagnostics={diagnostics}
+              reveal={reveal}
+              onCode={(code) => {
+                onCode(processor.name, code);
+              }}
+              onField={(field, value) => {
+                change((d) => edits.setProcessorField(d, processor.name, field, value));
+              }}
+              onRename={(name) => onRename("processor", processor.name, name)}
+              onRemoveLink={(kind, entry) => {
+                change((d) => (kind === "read" ? edits.removeRead : edits.removeWrite)(d, processor.name, entry));
+              }}
+              onDelete={() => {
+                change((d) => edits.removeProcessor(d, processor.name));
+                setSelection(null);
+              }}
+            />
+          )}
+          {state && (
+            <StatePanel
+              key={state}
+              name={state}
+              info={stateInfo(draft, platform, state)}
+              draft={draft}
+              platform={platform}
+              codeKey={codeKey}
+              onClass={(cls) => {
+                change((d) => edits.setStateFields(d, state, { class: cls }));
+              }}
+              onActuator={(actuator) => {
+                change((d) => edits.setStateFields(d, state, { actuator: actuator || undefined }));
+              }}
+              onFields={(fields) => {
+                change((d) => edits.setStateFields(d, state, fields));
+              }}
+              onRename={(name) => onRename("state", state, name)}
+              onDelete={() => {
+                change((d) => edits.removeState(d, state));
+                setSelection(null);
+              }}
+            />
+          )}
+          {!processor && !state && <p className="muted">Select a processor to edit its code, or a state.</p>}
+          <section className={side.panel}>
+            <h3>Diagnostics</h3>
+            <DiagnosticTable
+              diagnostics={diagnostics}
+              onPick={(d: Schemas["Diagnostic"]) => {
+                if (d.processor) setSelection({ type: "processor", name: d.processor });
+                else if (d.state) setSelection({ type: "state", name: d.state });
+                setReveal(d.processor && d.line ? { ...d } : null); // a new object: shown again on a second click
+              }}
+            />
+          </section>
+          <section className={side.panel}>
+            <h3>Schedule</h3>
+            <ScheduleList
+              schedule={check?.schedule}
+              onPick={setSelection}
+              empty="No schedule (the model has errors, or it is not checked yet)."
+            />
+          </section>
+          <StructurePanel
+            draft={draft}
+            platform={platform}
+            onAddProcessor={(name, kind) => {
+              change((d) => edits.addProcessor(d, name, kind));
+              setSelection({ type: "processor", name });
+            }}
+            onAddState={(name, cls, actuator) => {
+              change((d) => edits.addState(d, name, cls, actuator));
+            }}
+            onSetParameter={(name, value, previous) => {
+              change((d) => edits.setParameter(d, name, value, previous));
+            }}
+            onRemoveParameter={(name) => {
+              change((d) => edits.removeParameter(d, name));
+            }}
+          />
+        </aside>
+      </div>
+    </div>
+  );
+}
