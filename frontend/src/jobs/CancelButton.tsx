@@ -1,24 +1,25 @@
 // Cancel a queued or running job (POST /api/jobs/{id}/cancel): a queued one ends at once, a
 // running one at its next progress report; the job's live state shows the end.
 import { useState } from "react";
-import { api } from "../api";
+import { client, ok } from "../api";
+import { errorMessage } from "./format";
 
-export default function CancelButton({ job }) {
+export default function CancelButton({ job }: { job: { id: number } }) {
   const [busy, setBusy] = useState(false);
-  const [error, setError] = useState(null);
+  const [error, setError] = useState<string | null>(null);
   const cancel = async () => {
     setBusy(true);
     setError(null);
     try {
-      await api(`/jobs/${job.id}/cancel`, { method: "POST" });
+      await ok(client.POST("/api/jobs/{job_id}/cancel", { params: { path: { job_id: job.id } } }));
     } catch (e) {
-      setError(e.message); // e.g. it ended meanwhile (409)
+      setError(errorMessage(e)); // e.g. it ended meanwhile (409)
       setBusy(false);
     }
   };
   return (
     <>
-      <button type="button" onClick={cancel} disabled={busy} aria-label={`cancel job ${job.id}`}>
+      <button type="button" onClick={() => void cancel()} disabled={busy} aria-label={`cancel job ${job.id}`}>
         {busy ? "Cancelling…" : "Cancel"}
       </button>
       {error && (
