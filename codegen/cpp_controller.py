@@ -20,7 +20,7 @@ from codegen import ir
 from codegen.compile import build_library
 from codegen.document import StateClass
 from codegen.targets.python import monitor_table
-from codegen.targets.python.printer import parameter_value
+from codegen.targets.printer import parameter_value
 
 _D = ctypes.c_double
 _PD = ctypes.POINTER(ctypes.c_double)

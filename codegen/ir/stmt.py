@@ -15,13 +15,14 @@ class Stmt:
 
 @dataclass(frozen=True, slots=True)
 class Target:
-    """Where an assignment stores: a state, local or static, or the derivative slot of an integrated one."""
+    """Where an assignment stores: a state, local or static, or (`derivative`) the derivative slot of
+    an integrated state or static, which the Euler step adds to it after all processors ran."""
 
-    kind: RefKind | str  # RefKind, or "deriv" for the derivative of an integrated state/static
+    kind: RefKind  # STATE, LOCAL or STATIC: the variable itself, or the one the derivative integrates
     name: str
     indices: tuple[Expr, ...]
     type: Type  # of the stored element
-    of: RefKind | None = None  # for "deriv": whether the integrated variable is a state or a static
+    derivative: bool = False
 
 
 @dataclass(frozen=True, slots=True)

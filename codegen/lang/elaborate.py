@@ -419,10 +419,7 @@ class Elaborator:
             indices.append(self._as_int(self.expr(index), index, "an index"))
             t = t.element
         self._record_write(lv, kind, derivative)
-        if derivative:
-            target = ir.Target("deriv", lv.name, tuple(indices), t, of=kind)
-        else:
-            target = ir.Target(kind, lv.name, tuple(indices), t)
+        target = ir.Target(kind, lv.name, tuple(indices), t, derivative=derivative)
         return target, t, kind
 
     def _record_write(self, lv: ast.LValue, kind: RefKind, derivative: bool) -> None:

@@ -22,7 +22,7 @@ def test_derivative_becomes_a_derivative_slot_and_an_integration():
     p = program(base())
     act = next(pr for pr in p.processors if pr.name == "act")
     (stmt,) = act.body
-    assert isinstance(stmt, ir.Assign) and stmt.target.kind == "deriv" and stmt.target.name == "a"
+    assert isinstance(stmt, ir.Assign) and stmt.target.derivative and stmt.target.name == "a"
     assert [(i.processor, i.name) for i in p.integrations] == [("act", "a")]
     assert p.state("a").integrated and not p.state("f").integrated
 

@@ -17,7 +17,7 @@ from codegen.document import StateClass
 from codegen.mangle import static_names
 from codegen.targets import GeneratedFile, nest, templates
 from codegen.targets.cpp.printer import CppPrinter, cpp_type, float_literal, literal, zero
-from codegen.targets.python.printer import ident, parameter_value
+from codegen.targets.printer import ident, parameter_value
 
 __all__ = ["FLAGS", "cpp_type", "render"]
 
@@ -122,8 +122,7 @@ def model_files(program: ir.Program) -> list[GeneratedFile]:
         deriv[(it.processor, it.kind, it.name)] = d
         body.append(f"    {cpp_type(it.type)} {d} = {zero(it.type)};  // derivative slot of {it.name}")
     for p in program.processors:
-        printer.processor = p.name
-        printer.locals = {}
+        printer.begin(p)
         body.append("")
         body.append(f"    // --- {p.name} ({p.kind}{f', level {p.level}' if p.level else ''})")
         body += [f"    // {line}".rstrip() for line in comment_lines(p.doc)]

@@ -9,11 +9,9 @@ from __future__ import annotations
 import re
 
 from codegen import ir
-from codegen.ir import RefKind
-from codegen.targets.python.printer import ident
+from codegen.targets.printer import COMPARISONS, Printer, ident
 from codegen.types import Type
 
-_CMP = {"lt": "<", "le": "<=", "gt": ">", "ge": ">=", "eq": "==", "ne": "!="}
 _QUALIFIED = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(::[A-Za-z_][A-Za-z0-9_]*)*$")
 _STD = {
     **{f: f"std::{f}" for f in ("sin", "cos", "tan", "asin", "acos", "atan", "sinh", "cosh", "tanh")},
@@ -41,7 +39,7 @@ def float_literal(v: float) -> str:
     return f"({text})" if text.startswith("-") else text
 
 
-def literal(value, t: Type) -> str:
+def literal(value: int | float | bool, t: Type) -> str:
     if t.base == "bool":
         return "true" if value else "false"
     if t.base == "int":
@@ -64,56 +62,27 @@ def qualified(name: str) -> str:
     return name
 
 
-class CppPrinter:
+class CppPrinter(Printer):
+    """C++ spellings; states, parameters and statics are members of the model's `State`."""
+
     def __init__(self, program: ir.Program, statics: dict[tuple[str, str], str]):
-        self.program = program
-        self.statics = statics
-        self.processor = ""
-        self.loop_ranges: dict[str, tuple[int, int]] = {}
-        self.locals: dict[str, Type] = {}
-        self.temp = 0
-        self.extensions: set[str] = set()  # extension functions printed so far
+        super().__init__(program, statics)
         self.ext = {f.name: qualified(f.cpp) for f in program.platform.functions}
 
-    def _fresh(self, prefix: str = "_i") -> str:
-        self.temp += 1
-        return f"{prefix}{self.temp}"
+    def float_literal(self, v: float) -> str:
+        return float_literal(v)
+
+    def literal(self, value: int | float | bool, t: Type) -> str:
+        return literal(value, t)
+
+    def stored(self, member: str) -> str:
+        return f"_st->{member}"
 
     # --- expressions -------------------------------------------------------------------------
 
-    def expr(self, e: ir.Expr) -> str:
-        return getattr(self, "_e_" + type(e).__name__)(e)
-
-    def _e_Const(self, e: ir.Const) -> str:
-        return literal(e.value, e.type)
-
-    def _e_Ref(self, e: ir.Ref) -> str:
-        if e.kind is RefKind.CONST:
-            return {
-                "PI": "3.141592653589793",
-                "E": "2.718281828459045",
-                "INF": "ddrt::INF",
-                "CYCLE": float_literal(self.program.cycle),
-                "TEAM_SIZE": str(self.program.team_size),
-            }[e.name]
-        if e.kind is RefKind.STATIC:
-            return f"_st->{self.statics[(self.processor, e.name)]}"
-        if e.kind in (RefKind.STATE, RefKind.PARAM):
-            return f"_st->{ident(e.name)}"
-        return ident(e.name)
-
-    def _known_index(self, index: ir.Expr, size: int) -> str | None:
-        if isinstance(index, ir.Const) and 0 <= index.value < size:
-            return str(index.value)
-        if isinstance(index, ir.Ref) and index.kind is RefKind.LOCAL and index.name in self.loop_ranges:
-            lo, hi = self.loop_ranges[index.name]
-            if lo >= 0 and hi < size:
-                return ident(index.name)
-        return None
-
     def _e_Index(self, e: ir.Index) -> str:
         base = self.expr(e.base)
-        known = self._known_index(e.index, e.base.type.dims[0])
+        known = self.known_index(e.index, e.base.type.dims[0])
         if known is not None:
             return f"{base}[{known}]"
         return f"ddrt::at({base}, {self.expr(e.index)})"
@@ -131,8 +100,8 @@ class CppPrinter:
             return f"({a} && {b})"
         if op == "or":
             return f"({a} || {b})"
-        if op in _CMP:
-            return f"({a} {_CMP[op]} {b})"
+        if op in COMPARISONS:
+            return f"({a} {COMPARISONS[op]} {b})"
         if e.type.base == "int":
             return f"ddrt::i{op}({a}, {b})"
         if op == "mod":
@@ -180,81 +149,18 @@ class CppPrinter:
 
     # --- statements --------------------------------------------------------------------------
 
-    def target_name(self, t: ir.Target) -> str:
-        if t.kind == "deriv":
-            if t.of is RefKind.STATIC:
-                return "_d" + self.statics[(self.processor, t.name)]
-            return f"_d_{ident(t.name)}"
-        if t.kind is RefKind.STATIC:
-            return f"_st->{self.statics[(self.processor, t.name)]}"
-        if t.kind is RefKind.STATE:
-            return f"_st->{ident(t.name)}"
-        return ident(t.name)
-
-    def block(self, stmts, depth: int) -> list[str]:
-        lines: list[str] = []
-        for s in stmts:
-            lines += self.stmt(s, depth)
-        return lines
-
-    def stmt(self, s: ir.Stmt, depth: int) -> list[str]:
-        pad = "    " * depth
-        if isinstance(s, ir.Assign):
-            return self._assign(s, pad)
-        if isinstance(s, ir.Local):
-            init = zero(s.type) if s.init is None else self.expr(s.init)
-            self.locals[s.name] = s.type
-            return [f"{pad}[[maybe_unused]] {cpp_type(s.type)} {ident(s.name)} = {init};"]
-        if isinstance(s, ir.If):
-            out = [f"{pad}if ({_unparen(self.expr(s.cond))}) {{", *self.block(s.then, depth + 1)]
-            if s.otherwise:
-                out += [f"{pad}}} else {{", *self.block(s.otherwise, depth + 1)]
-            return [*out, f"{pad}}}"]
-        if isinstance(s, ir.For):
-            values = [s.start, s.start + (s.trips - 1) * s.step] if s.trips else [0, -1]
-            saved = self.loop_ranges.get(s.var)
-            self.loop_ranges[s.var] = (min(values), max(values))
-            body = self.block(s.body, depth + 1)
-            if saved is None:
-                del self.loop_ranges[s.var]
-            else:
-                self.loop_ranges[s.var] = saved
-            t = self._fresh("_t")
-            return [
-                f"{pad}for (std::int32_t {t} = 0; {t} < {s.trips}; ++{t}) {{  // line {s.line}",
-                f"{pad}    [[maybe_unused]] const std::int32_t {ident(s.var)} = "
-                f"static_cast<std::int32_t>({s.start} + static_cast<std::int64_t>({t}) * {s.step});",
-                *body,
-                f"{pad}}}",
-            ]
-        if isinstance(s, ir.While):
-            t = self._fresh("_w")
-            return [
-                f"{pad}for (std::int32_t {t} = 0; {t} < {s.bound}; ++{t}) {{  // while, line {s.line}",
-                f"{pad}    if (!{self.expr(s.cond)}) break;",
-                *self.block(s.body, depth + 1),
-                f"{pad}}}",
-            ]
-        if isinstance(s, ir.Break):
-            return [f"{pad}break;"]
-        if isinstance(s, ir.Continue):
-            return [f"{pad}continue;"]
-        raise ValueError(f"unknown statement {type(s).__name__}")
-
-    def _assign(self, s: ir.Assign, pad: str) -> list[str]:
-        t = s.target
-        path = self.target_name(t)
-        value = self.expr(s.value)
+    def spell_assign(self, s: ir.Assign, name: str, value: str, pad: str) -> list[str]:
+        t, path = s.target, name
         if not t.indices:
             return [f"{pad}{path} = {value};"]
-        dims = self._root_type(t).dims
+        dims = self.root_type(t).dims
         decls, conds = [], []
         for i, index in enumerate(t.indices):
-            known = self._known_index(index, dims[i])
+            known = self.known_index(index, dims[i])
             if known is not None:
                 path += f"[{known}]"
                 continue
-            tmp = self._fresh()
+            tmp = self.fresh()
             decls.append(f"const std::int32_t {tmp} = {self.expr(index)};")
             conds.append(f"{tmp} >= 0 && {tmp} < {dims[i]}")
             path += f"[static_cast<std::size_t>({tmp})]"
@@ -268,14 +174,39 @@ class CppPrinter:
             f"{pad}}}",
         ]
 
-    def _root_type(self, t: ir.Target) -> Type:
-        if (t.kind == "deriv" and t.of is RefKind.STATIC) or t.kind is RefKind.STATIC:
-            return next(
-                st.type for st in self.program.statics if (st.processor, st.name) == (self.processor, t.name)
-            )
-        if t.kind == "deriv" or t.kind is RefKind.STATE:
-            return self.program.state(t.name).type
-        return self.locals[t.name]
+    def spell_local(self, s: ir.Local, init: str | None, pad: str) -> list[str]:
+        value = zero(s.type) if init is None else init
+        return [f"{pad}[[maybe_unused]] {cpp_type(s.type)} {ident(s.name)} = {value};"]
+
+    def spell_if(self, cond: str, then: list[str], otherwise: list[str] | None, pad: str) -> list[str]:
+        out = [f"{pad}if ({_unparen(cond)}) {{", *then]
+        if otherwise is not None:
+            out += [f"{pad}}} else {{", *otherwise]
+        return [*out, f"{pad}}}"]
+
+    def spell_for(self, s: ir.For, body: list[str], pad: str) -> list[str]:
+        t = self.fresh("_t")
+        return [
+            f"{pad}for (std::int32_t {t} = 0; {t} < {s.trips}; ++{t}) {{  // line {s.line}",
+            f"{pad}    [[maybe_unused]] const std::int32_t {ident(s.var)} = "
+            f"static_cast<std::int32_t>({s.start} + static_cast<std::int64_t>({t}) * {s.step});",
+            *body,
+            f"{pad}}}",
+        ]
+
+    def spell_while(self, s: ir.While, counter: str, cond: str, body: list[str], pad: str) -> list[str]:
+        return [
+            f"{pad}for (std::int32_t {counter} = 0; {counter} < {s.bound}; ++{counter}) {{  // while, line {s.line}",
+            f"{pad}    if (!{cond}) break;",
+            *body,
+            f"{pad}}}",
+        ]
+
+    def spell_break(self) -> str:
+        return "break;"
+
+    def spell_continue(self) -> str:
+        return "continue;"
 
 
 def _unparen(text: str) -> str:

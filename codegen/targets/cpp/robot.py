@@ -7,7 +7,7 @@ from codegen.comment import comment_lines
 from codegen.document import StateClass
 from codegen.targets import GeneratedFile
 from codegen.targets.cpp.printer import cpp_type, float_literal
-from codegen.targets.python.printer import ident
+from codegen.targets.printer import ident
 
 
 def robot_files(program: ir.Program) -> list[GeneratedFile]:

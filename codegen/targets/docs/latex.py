@@ -163,7 +163,7 @@ def _call(e: ir.Call) -> tuple[str, int]:
 
 
 def target(t: ir.Target) -> str:
-    return identifier(t.name, [expr(i)[0] for i in t.indices], dot=t.kind == "deriv")
+    return identifier(t.name, [expr(i)[0] for i in t.indices], dot=t.derivative)
 
 
 def _m(formula: str) -> str:

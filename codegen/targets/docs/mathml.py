@@ -190,7 +190,7 @@ def _piecewise(e: ir.Select) -> str:
 
 def target(t: ir.Target) -> str:
     indices = [expr(i)[0] for i in t.indices]
-    return identifier(t.name, indices, dot=t.kind == "deriv")
+    return identifier(t.name, indices, dot=t.derivative)
 
 
 def _math(markup: str, display: bool = True) -> str:

@@ -21,7 +21,8 @@ from codegen.comment import comment_lines
 from codegen.document import StateClass
 from codegen.mangle import static_names
 from codegen.targets import GeneratedFile, nest, templates
-from codegen.targets.python.printer import PythonPrinter, float_literal, ident, literal, parameter_value, zero
+from codegen.targets.printer import ident, parameter_value
+from codegen.targets.python.printer import PythonPrinter, float_literal, literal, zero
 from codegen.types import Type
 
 __all__ = ["load_controller", "module_name", "monitor_table", "render"]
@@ -138,8 +139,7 @@ def render(program: ir.Program) -> list[GeneratedFile]:
             for it in program.integrations
         ]
     for p in program.processors:
-        printer.processor = p.name
-        printer.locals = {}
+        printer.begin(p)
         body.append("")
         body.append(f"# --- {p.name} ({p.kind}{f', level {p.level}' if p.level else ''})")
         body += [f"# {line}".rstrip() for line in comment_lines(p.doc)]
