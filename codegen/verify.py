@@ -153,7 +153,7 @@ def compare(
 
 def verify(program: ir.Program, cycles: int = 1000, seed: int = 0, params: dict | None = None) -> Report:
     """Generates, compiles and loads both targets of `program` and compares them for `cycles`."""
-    from codegen.cpp_controller import load_cpp_controller
+    from codegen.targets.cpp.controller import load_cpp_controller
     from codegen.targets.python import load_controller
 
     python_ctl = load_controller(program)(params)

@@ -63,8 +63,8 @@ def python_class(program) -> type:
 def cpp_class(program) -> type:
     """The compiled C++ controller class (ctypes), compiled once per model and cached."""
     try:
-        from codegen.compile import CompileError
-        from codegen.cpp_controller import load_cpp_controller
+        from codegen.targets.cpp.build import CompileError
+        from codegen.targets.cpp.controller import load_cpp_controller
     except ImportError:
         raise TargetUnavailable(
             "the C++ controller wrapper (codegen.cpp_controller) is not available"

@@ -28,7 +28,7 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
-from codegen.compile import CompileError, build_program
+from codegen.targets.cpp.build import CompileError, build_program
 from sim.controllers import controller_factory
 from sim.document import ScenarioError
 from sim.engine import Engine

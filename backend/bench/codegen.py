@@ -66,9 +66,9 @@ def generation_times(program, repeats: int) -> dict[str, float]:
 def compile_times(program) -> dict[str, float]:
     """Seconds for g++ to build, from scratch (no cache), the model's shared library (the model and
     its C ABI as one translation unit, as codegen.compile does) and the robot program."""
-    from codegen.compile import FLAGS, WARNINGS, run_compiler
     from codegen.targets import protocol
     from codegen.targets.cpp import render
+    from codegen.targets.cpp.build import FLAGS, WARNINGS, run_compiler
 
     files = render(program) + protocol.render(program)
     name = next(f.path for f in files if f.path.endswith("_capi.cpp")).removesuffix("_capi.cpp")
@@ -86,7 +86,7 @@ def compile_times(program) -> dict[str, float]:
 
 
 def cycle_costs(program, cycles: int) -> dict[str, float]:
-    from codegen.cpp_controller import load_cpp_controller
+    from codegen.targets.cpp.controller import load_cpp_controller
     from codegen.targets.python import load_controller
     from codegen.verify import Stimulus
 

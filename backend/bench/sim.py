@@ -105,7 +105,7 @@ def _time_method(obj, name: str, clock: list[float]) -> None:
 
 def cpp_available() -> bool:
     try:
-        import codegen.cpp_controller  # noqa: F401
+        import codegen.targets.cpp.controller  # noqa: F401
     except ImportError:
         return False
     return True

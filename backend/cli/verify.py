@@ -25,7 +25,7 @@ def register(subparsers) -> None:
 
 
 def run(args) -> int:
-    from codegen.compile import CompileError
+    from codegen.targets.cpp.build import CompileError
     from codegen.verify import verify
 
     model = read_model(args.model)

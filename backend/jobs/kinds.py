@@ -95,7 +95,7 @@ def build(spec: JobSpec, progress: Progress) -> JobOutcome:
     a time limit); the binaries become artifacts, the compiler's refusal the failure reason."""
     result = _checked(spec.document, spec.revision_hash, progress)
     try:
-        from codegen.compile import CompileError, build_library, build_program
+        from codegen.targets.cpp.build import CompileError, build_library, build_program
     except ImportError as exc:
         raise unavailable(f"the C++ build (codegen.compile: {exc})") from None
     files, seconds = [], {}

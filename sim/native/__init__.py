@@ -12,13 +12,12 @@ and sim/geometry.py and the Python blackboard (sim/blackboard.py) stay the refer
 from __future__ import annotations
 
 import ctypes
-import hashlib
 import os
-import shutil
-import subprocess
 import tempfile
 from functools import cache
 from pathlib import Path
+
+from codegen.targets.cpp.build import CompileError, CompilerMissing, cpp_build
 
 SOURCES = ("sensors.cpp", "contact.cpp", "world.cpp", "board.cpp")
 HEADERS = ("contact.hpp",)
@@ -31,7 +30,6 @@ FLAGS = (
     "-O2", "-ftree-vectorize", "-fvect-cost-model=dynamic", "-std=c++17", "-fPIC", "-shared",
     "-ffp-contract=off", "-fno-math-errno", "-Wall", "-Wextra",
 )  # fmt: skip
-TIME_LIMIT = 120.0  # seconds for one g++ run
 _HERE = Path(__file__).resolve().parent
 
 
@@ -53,46 +51,23 @@ def cache_dir() -> Path:
     return Path(base) / "dd-designer" / "sim-native"
 
 
-def _digest() -> str:
-    h = hashlib.sha256(" ".join([COMPILER, *FLAGS]).encode())
-    for name in (*SOURCES, *HEADERS):
-        h.update(name.encode() + b"\0" + (_HERE / name).read_bytes() + b"\0")
-    return h.hexdigest()[:24]
-
-
 def build() -> Path:
-    """The shared library, compiled now unless the cache has it."""
+    """The shared library, compiled now unless the cache has it (codegen's `cpp_build`)."""
     folder = cache_dir()
     try:
         folder.mkdir(parents=True, exist_ok=True)
     except OSError:  # a read-only home (a CI sandbox): the temporary folder still caches
         folder = Path(tempfile.gettempdir()) / f"dd-designer-{os.getuid()}" / "sim-native"
-    final = folder / _digest() / "libddsim.so"
-    if final.exists():
-        return final
-    with tempfile.TemporaryDirectory(prefix="dd-sim-native-") as tmp:
-        folder = Path(tmp)
-        for name in (*SOURCES, *HEADERS):
-            shutil.copy(_HERE / name, folder / name)
-        args = [COMPILER, *FLAGS, *SOURCES, "-o", "libddsim.so"]
-        try:
-            proc = subprocess.run(
-                args, cwd=folder, capture_output=True, text=True, timeout=TIME_LIMIT, check=False
-            )
-        except FileNotFoundError as exc:
-            raise NativeBuildError(
-                f"the simulator's native kernel needs a C++ compiler: {COMPILER!r} not found "
-                "(install g++, set DD_CXX, or run the numpy reference with DD_SIM_NATIVE=0)"
-            ) from exc
-        except subprocess.TimeoutExpired as exc:
-            raise NativeBuildError(f"{COMPILER} took longer than {TIME_LIMIT:.0f} s on sim/native") from exc
-        if proc.returncode != 0:
-            raise NativeBuildError(f"{' '.join(args)} failed:\n{proc.stdout}{proc.stderr}"[:20000])
-        final.parent.mkdir(parents=True, exist_ok=True)
-        part = final.with_suffix(f".so.{os.getpid()}.part")
-        shutil.copy2(folder / "libddsim.so", part)
-        part.replace(final)  # atomic: concurrent builds of the same sources agree
-    return final
+    sources = {name: (_HERE / name).read_bytes() for name in (*SOURCES, *HEADERS)}
+    try:
+        return cpp_build(sources, FLAGS, "libddsim.so", units=SOURCES, cache=folder, compiler=COMPILER).path
+    except CompilerMissing as exc:
+        raise NativeBuildError(
+            f"the simulator's native kernel needs a C++ compiler: {COMPILER!r} not found "
+            "(install g++, set DD_CXX, or run the numpy reference with DD_SIM_NATIVE=0)"
+        ) from exc
+    except CompileError as exc:
+        raise NativeBuildError(f"{exc} (sim/native)") from exc
 
 
 _P = ctypes.c_void_p

@@ -20,7 +20,7 @@ def test_verify_json_contract(capsys):
 
 
 def test_verify_reports_a_mismatch_and_exits_1(capsys, monkeypatch):
-    import codegen.cpp_controller as cc
+    import codegen.targets.cpp.controller as cc
 
     real = cc.load_cpp_controller
 

@@ -16,9 +16,9 @@ import pytest
 
 from codegen import __version__
 from codegen.check import check_document
-from codegen.compile import build_library, build_program
-from codegen.cpp_controller import load_cpp_controller
 from codegen.targets import cpp, protocol
+from codegen.targets.cpp.build import build_library, build_program
+from codegen.targets.cpp.controller import load_cpp_controller
 from codegen.targets.python import load_controller
 from codegen.verify import Stimulus, same
 from tests.codegen.models import base, example_program, processor
@@ -285,7 +285,7 @@ void close() {}
 @pytest.mark.slow
 def test_fixed_period_loop_sleeps_to_deadlines_and_counts_overruns(tmp_path):
     """With a platform that does not pace the loop, main sleeps to absolute deadlines."""
-    from codegen.compile import FLAGS, WARNINGS, run_compiler
+    from codegen.targets.cpp.build import FLAGS, WARNINGS, run_compiler
     from codegen.targets.cpp.printer import cpp_type
 
     prog = example_program("goalkeeper")

@@ -20,8 +20,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from codegen.check import check_document
-from codegen.compile import CompileError, build_library
-from codegen.cpp_controller import load_cpp_controller
+from codegen.targets.cpp.build import CompileError, build_library
+from codegen.targets.cpp.controller import load_cpp_controller
 from codegen.targets.python import load_controller
 from codegen.verify import compare, same, verify
 from tests.codegen.models import example_program
@@ -143,7 +143,7 @@ def _try_build(program) -> str | None:
 
 
 def test_int_parameter_beyond_32_bits_is_refused_and_saturates_when_set():
-    from codegen.cpp_controller import load_cpp_controller
+    from codegen.targets.cpp.controller import load_cpp_controller
     from tests.codegen.models import base
 
     doc = base()

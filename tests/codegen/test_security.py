@@ -15,9 +15,9 @@ import pytest
 
 from codegen.check import check_document
 from codegen.comment import comment_lines
-from codegen.compile import CompileError, run_compiler
 from codegen.mangle import mangle, reserved
 from codegen.targets import cpp, python
+from codegen.targets.cpp.build import CompileError, run_compiler
 from codegen.verify import verify
 from tests.codegen.models import base
 

@@ -134,7 +134,7 @@ def test_fault_without_trace_option_still_saves_one(tmp_path, monkeypatch, capsy
 
 def cpp_wrapper_available() -> bool:
     try:
-        from codegen.cpp_controller import load_cpp_controller  # noqa: F401
+        from codegen.targets.cpp.controller import load_cpp_controller  # noqa: F401
     except ImportError:
         return False
     return True

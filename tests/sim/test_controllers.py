@@ -70,8 +70,8 @@ def test_one_class_per_model_and_team_overrides():
 
 
 def test_cpp_compile_failure_is_a_scenario_error(monkeypatch):
-    compile_module = pytest.importorskip("codegen.compile")
-    wrapper = pytest.importorskip("codegen.cpp_controller")
+    compile_module = pytest.importorskip("codegen.targets.cpp.build")
+    wrapper = pytest.importorskip("codegen.targets.cpp.controller")
 
     def fail(program):
         raise compile_module.CompileError("g++: error: out of memory")

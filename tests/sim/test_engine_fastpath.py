@@ -15,7 +15,7 @@ from sim.engine import Engine
 from sim.scenario import load_scenario, scenario_path
 from sim.trace import read_trace
 
-pytest.importorskip("codegen.cpp_controller")
+pytest.importorskip("codegen.targets.cpp.controller")
 
 
 def _engine(tmp_path, name, seconds=3.0, native=lambda team: True, monkeypatch=None, changes=None):

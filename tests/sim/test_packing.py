@@ -14,7 +14,7 @@ from tests.sim.test_native import random_world
 @pytest.fixture(scope="module")
 def layouts():
     """The input layouts of the match's compiled goal keeper and field player, with their widths."""
-    pytest.importorskip("codegen.cpp_controller")
+    pytest.importorskip("codegen.targets.cpp.controller")
     from sim.controllers import controller_factory
 
     path = scenario_path("match-4v4")

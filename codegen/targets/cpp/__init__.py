@@ -21,7 +21,7 @@ from codegen.targets.printer import ident, parameter_value
 
 __all__ = ["FLAGS", "cpp_type", "render"]
 
-# The flags that make the C++ arithmetic the one of docs/arithmetic.md (see codegen/compile.py).
+# The flags that make the C++ arithmetic the one of docs/arithmetic.md (see build.py).
 FLAGS = ["-std=c++17", "-O2", "-ffp-contract=off", "-fno-builtin", "-fno-fast-math"]
 WARNINGS = ["-Wall", "-Wextra", "-Werror"]
 

@@ -15,15 +15,16 @@ import shutil
 import sys
 import tempfile
 from pathlib import Path
+from typing import Any
 
 from codegen import ir
 from codegen.comment import comment_lines
 from codegen.document import StateClass
 from codegen.mangle import static_names
+from codegen.project import header_lines
 from codegen.targets import GeneratedFile, nest, templates
-from codegen.targets.printer import ident, parameter_value
+from codegen.targets.printer import derivative_name, ident, parameter_value
 from codegen.targets.python.printer import PythonPrinter, float_literal, literal, zero
-from codegen.types import Type
 
 __all__ = ["load_controller", "module_name", "monitor_table", "render"]
 
@@ -31,13 +32,20 @@ _env = templates("codegen.targets.python")
 # repr() of str, int, float, bool, None, lists, tuples and dicts of them is a Python literal that
 # evaluates to the same value: the one way model text (units, docs) enters code, not comments.
 _env.filters["pyrepr"] = repr
-_env.filters["indent8"] = lambda line: "        " + line if line else ""
 
 _CONV = {"float": "_as_float", "int": "_as_int", "bool": "_as_bool"}
+# The runtime is copied from the line that starts its code: its imports are the template's.
+_RUNTIME_START = "# --- the arithmetic"
 
 
 def module_name(program: ir.Program) -> str:
     return ident(program.name)
+
+
+def runtime() -> str:
+    """The code of runtime.py below its imports, as every controller carries it."""
+    text = (Path(__file__).parent / "runtime.py").read_text()
+    return text[text.index(_RUNTIME_START) :].rstrip("\n")
 
 
 def _init_value(s: ir.State) -> str:
@@ -49,20 +57,7 @@ def _init_value(s: ir.State) -> str:
     return literal(s.init.value, s.type)
 
 
-def _trace_item(attr: str, t: Type) -> str:
-    ref = f"self.{attr}"
-    if t.dims:
-        if len(t.dims) == 1 and t.base == "float":
-            return f"*{ref}"
-        return f"*_flat({ref})"
-    if t.base == "bool":
-        return f"(1.0 if {ref} else 0.0)"
-    if t.base == "int":
-        return f"float({ref})"
-    return ref
-
-
-def _extensions(program: ir.Program) -> list[dict]:
+def _extensions(program: ir.Program) -> list[dict[str, str]]:
     out = []
     for f in program.platform.functions:
         impl = f.python
@@ -72,7 +67,7 @@ def _extensions(program: ir.Program) -> list[dict]:
     return out
 
 
-def monitor_table(program: ir.Program) -> list[dict]:
+def monitor_table(program: ir.Program) -> list[dict[str, Any]]:
     """Every trace slot: name, class, type, unit, range, processor, offset (JSON-able)."""
     by_name = {s.name: s for s in program.states}
     monitor = []
@@ -92,105 +87,101 @@ def monitor_table(program: ir.Program) -> list[dict]:
     return monitor
 
 
-def render(program: ir.Program) -> list[GeneratedFile]:
-    from codegen.project import header_lines
+def _variables(program: ir.Program, statics: dict[tuple[str, str], str]) -> list[dict[str, Any]]:
+    """Every state, then every static: attribute name, type and initial value (trace order)."""
+    out = [
+        {"attr": ident(s.name), "base": s.type.base, "dims": s.type.dims, "init": _init_value(s)}
+        for s in program.states
+    ]
+    for st in program.statics:
+        init = literal(st.init.value, st.type) if st.init is not None else zero(st.type)
+        out.append(
+            {
+                "attr": statics[(st.processor, st.name)],
+                "base": st.type.base,
+                "dims": st.type.dims,
+                "init": init,
+            }
+        )
+    return out
 
-    statics = static_names(program.statics)
-    printer = PythonPrinter(program, statics)
-    attr = {s.name: ident(s.name) for s in program.states}
 
-    step_in = []
-    for s in program.states_of(StateClass.SENSOR):
-        a, t = attr[s.name], s.type
-        conv = _CONV[t.base]
-        value = f"_array(_v, {t.dims!r}, {conv})" if t.dims else f"{conv}(_v)"
-        step_in += [f"_v = _get({s.name!r})", f"{a} = self.{a} if _v is None else {value}"]
+def _sensors(program: ir.Program) -> list[dict[str, Any]]:
+    return [
+        {"name": s.name, "attr": ident(s.name), "conv": _CONV[s.type.base], "dims": s.type.dims}
+        for s in program.states_of(StateClass.SENSOR)
+    ]
+
+
+def _mates(program: ir.Program) -> list[dict[str, str]]:
+    return [
+        {"name": s.name, "attr": ident(s.name), "base": s.type.base, "conv": _CONV[s.type.base]}
+        for s in program.public
+    ]
+
+
+def _loads(program: ir.Program, statics: dict[tuple[str, str], str]) -> list[dict[str, str]]:
+    """What `step` reads into locals: the states it does not read from the sensors, the parameters
+    and the statics."""
     sensors = {s.name for s in program.states_of(StateClass.SENSOR)}
+    loads = [{"local": ident(s.name), "attr": ident(s.name)} for s in program.states if s.name not in sensors]
+    loads += [{"local": ident(p.name), "attr": f"_p_{ident(p.name)}"} for p in program.parameters]
+    loads += [{"local": n, "attr": n} for n in (statics[(st.processor, st.name)] for st in program.statics)]
+    return loads
 
-    mates_in = [
-        "if mates is None:",
-        *([f"    _m_{attr[s.name]} = []" for s in program.public] or ["    pass"]),
-    ]
-    if program.public:
-        mates_in += ["else:", "    _mget = mates.get"]
-        for s in program.public:
-            conv = _CONV[s.type.base]
-            mates_in += [
-                f"    _v = _mget({s.name!r})",
-                f"    _m_{attr[s.name]} = [] if _v is None else list(map({conv}, _v))[:{program.team_size}]",
-            ]
 
-    loads = [f"{attr[s.name]} = self.{attr[s.name]}" for s in program.states if s.name not in sensors]
-    loads += [f"{ident(p.name)} = self._p_{ident(p.name)}" for p in program.parameters]
-    loads += [
-        f"{statics[(st.processor, st.name)]} = self.{statics[(st.processor, st.name)]}"
-        for st in program.statics
-    ]
-
-    body: list[str] = []
-    deriv_names = {}
-    for it in program.integrations:
-        name = "_d" + statics[(it.processor, it.name)] if it.kind == "static" else f"_d_{ident(it.name)}"
-        deriv_names[(it.processor, it.kind, it.name)] = name
-    if program.integrations:
-        body.append("# derivative slots, zero at the start of every cycle")
-        body += [
-            f"{deriv_names[(it.processor, it.kind, it.name)]} = {zero(it.type)}"
-            for it in program.integrations
-        ]
+def _processors(program: ir.Program, printer: PythonPrinter) -> list[dict[str, Any]]:
+    """Each processor in schedule order with its statements printed (at depth 0, one text each)."""
+    out = []
     for p in program.processors:
         printer.begin(p)
-        body.append("")
-        body.append(f"# --- {p.name} ({p.kind}{f', level {p.level}' if p.level else ''})")
-        body += [f"# {line}".rstrip() for line in comment_lines(p.doc)]
-        for s in p.body:
-            body.append(f"# line {s.line}")
-            body += printer.stmt(s, 0)
-    if program.integrations:
-        body += ["", "# explicit Euler, after all processors: x = x + CYCLE * x'"]
-    for it in program.integrations:
-        var = statics[(it.processor, it.name)] if it.kind == "static" else ident(it.name)
-        d = deriv_names[(it.processor, it.kind, it.name)]
-        c = float_literal(program.cycle)
-        body.append(_euler(var, d, c, it.type))
-    body += ["", "# the superposition: actuator = sum of activation * target, clamped to the range"]
-    actuators = []
-    for sp in program.superposition:
-        a = ident(sp.actuator)
-        terms = [f"{ident(t.activation)} * {ident(t.target)}" for t in sp.terms]
-        body.append(f"{a} = {' + '.join(terms) if terms else '0.0'}")
-        if sp.range is not None:
-            lo, hi = float_literal(sp.range[0]), float_literal(sp.range[1])
-            body.append(f"{a} = {lo} if {a} < {lo} else {a}")
-            body.append(f"{a} = {hi} if {hi} < {a} else {a}")
-        actuators.append({"name": sp.actuator, "local": a})
+        statements = [{"line": s.line, "code": "\n".join(printer.stmt(s, 0))} for s in p.body]
+        out.append(
+            {
+                "name": p.name,
+                "kind": p.kind,
+                "level": p.level,
+                "doc": comment_lines(p.doc),
+                "statements": statements,
+            }
+        )
+    return out
 
-    stores = [f"self.{attr[s.name]} = {attr[s.name]}" for s in program.states]
-    stores += [f"self.{n} = {n}" for n in statics.values()]
 
-    slots = {s.name: (attr[s.name], s.type.base, s.type.dims) for s in program.states}
+def _integrations(program: ir.Program, statics: dict[tuple[str, str], str]) -> list[dict[str, Any]]:
+    return [
+        {
+            "var": statics[(it.processor, it.name)] if it.kind == "static" else ident(it.name),
+            "slot": derivative_name(statics, it.processor, it.kind, it.name),
+            "zero": zero(it.type),
+            "dims": it.type.dims,
+        }
+        for it in program.integrations
+    ]
+
+
+def _superposition(program: ir.Program) -> list[dict[str, Any]]:
+    return [
+        {
+            "name": sp.actuator,
+            "local": ident(sp.actuator),
+            "terms": [f"{ident(t.activation)} * {ident(t.target)}" for t in sp.terms],
+            "range": None if sp.range is None else [float_literal(sp.range[0]), float_literal(sp.range[1])],
+        }
+        for sp in program.superposition
+    ]
+
+
+def _constants(program: ir.Program, statics: dict[tuple[str, str], str]) -> dict[str, Any]:
+    """The class constants of `Controller` (MODEL .. MONITOR, the slot tables)."""
+    slots = {s.name: (ident(s.name), s.type.base, s.type.dims) for s in program.states}
     slots |= {
         st.qualified: (statics[(st.processor, st.name)], st.type.base, st.type.dims) for st in program.statics
     }
-    inits = [{"attr": attr[s.name], "value": _init_value(s)} for s in program.states]
-    inits += [
-        {
-            "attr": statics[(st.processor, st.name)],
-            "value": literal(st.init.value, st.type) if st.init is not None else zero(st.type),
-        }
-        for st in program.statics
-    ]
-    trace = [_trace_item(attr[s.name], s.type) for s in program.states]
-    trace += [_trace_item(statics[(st.processor, st.name)], st.type) for st in program.statics]
-    layout = program.trace_layout()
-    monitor = monitor_table(program)
-    ext = _extensions(program) if printer.extensions else []
-    context = {
-        "header": header_lines(program),
+    return {
         "model": program.name,
         "model_ident": ident(program.name),
         "revision": program.revision,
-        "doc": comment_lines(program.doc),
         "cycle": program.cycle,
         "cycle_literal": float_literal(program.cycle),
         "team_size": program.team_size,
@@ -198,53 +189,56 @@ def render(program: ir.Program) -> list[GeneratedFile]:
         "actuator_names": tuple(sp.actuator for sp in program.superposition),
         "public_names": tuple(s.name for s in program.public),
         "param_defaults": {p.name: parameter_value(p) for p in program.parameters},
-        "trace_size": sum(s.type.size for s in layout),
-        "monitor": monitor,
+        "trace_size": sum(s.type.size for s in program.trace_layout()),
+        "monitor": monitor_table(program),
         "slots": slots,
         "param_slots": {p.name: (f"_p_{ident(p.name)}", p.type.base) for p in program.parameters},
-        "attributes": [
-            *attr.values(),
-            *statics.values(),
-            *(f"_p_{ident(p.name)}" for p in program.parameters),
-        ],
-        "params": [
-            {"attr": f"_p_{ident(p.name)}", "default": literal(parameter_value(p), p.type)}
-            for p in program.parameters
-        ],
-        "inits": inits,
-        "public": [{"name": s.name, "attr": attr[s.name]} for s in program.public],
-        "trace": trace,
-        "step_in": step_in,
-        "mates_in": mates_in,
-        "loads": loads,
-        "body": body,
-        "stores": stores,
-        "actuators": actuators,
-        "ext": ext,
-        "runtime": _env.get_template("runtime.py.j2").render(),
     }
-    files = [
-        GeneratedFile(f"{module_name(program)}.py", _env.get_template("controller.py.j2").render(context))
+
+
+def _platform_file(program: ir.Program) -> GeneratedFile:
+    """platform_ext.py: the platform's Python implementation of its functions, copied."""
+    path = program.platform.implementation_path("python")
+    if path is None or not path.is_file():
+        raise ValueError(f"platform {program.platform.name!r} has no Python implementation of its functions")
+    lines = [*header_lines(program), f"copied from the platform {program.platform.name}"]
+    return GeneratedFile("platform_ext.py", "".join(f"# {line}\n" for line in lines) + path.read_text())
+
+
+def render(program: ir.Program) -> list[GeneratedFile]:
+    statics = static_names(program.statics)
+    printer = PythonPrinter(program, statics)
+    processors = _processors(program, printer)  # first: it finds the extension functions called
+    variables = _variables(program, statics)
+    params = [
+        {"attr": f"_p_{ident(p.name)}", "default": literal(parameter_value(p), p.type)}
+        for p in program.parameters
     ]
+    ext = _extensions(program) if printer.extensions else []
+    context = {
+        **_constants(program, statics),
+        "header": header_lines(program),
+        "doc": comment_lines(program.doc),
+        "attributes": [*(v["attr"] for v in variables), *(p["attr"] for p in params)],
+        "params": params,
+        "inits": [{"attr": v["attr"], "value": v["init"]} for v in variables],
+        "public": [{"name": s.name, "attr": ident(s.name)} for s in program.public],
+        "traced": variables,
+        "sensors": _sensors(program),
+        "mates": _mates(program),
+        "loads": _loads(program, statics),
+        "integrations": _integrations(program, statics),
+        "processors": processors,
+        "superposition": _superposition(program),
+        "stored": [v["attr"] for v in variables],
+        "ext": ext,
+        "runtime": runtime(),
+    }
+    controller = _env.get_template("controller.py.j2").render(context)
+    files = [GeneratedFile(f"{module_name(program)}.py", controller)]
     if ext:
-        path = program.platform.implementation_path("python")
-        if path is None or not path.is_file():
-            raise ValueError(
-                f"platform {program.platform.name!r} has no Python implementation of its functions"
-            )
-        lines = [*header_lines(program), f"copied from the platform {program.platform.name}"]
-        files.append(
-            GeneratedFile("platform_ext.py", "".join(f"# {line}\n" for line in lines) + path.read_text())
-        )
+        files.append(_platform_file(program))
     return files
-
-
-def _euler(var: str, d: str, c: str, t: Type) -> str:
-    if not t.dims:
-        return f"{var} = {var} + {c} * {d}"
-    if len(t.dims) == 1:
-        return f"{var} = [x + {c} * dx for x, dx in zip({var}, {d})]"
-    return f"{var} = _euler({var}, {d}, {c})"
 
 
 def _cache_dir() -> Path:

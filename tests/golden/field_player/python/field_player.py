@@ -16,7 +16,8 @@
 import ctypes as _ctypes
 import ctypes.util as _ctypes_util
 import math as _math
-
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
 
 # --- the arithmetic of docs/arithmetic.md where Python differs from C ----------------------------
 # Python's math functions call the C library but raise where C returns inf or NaN, and Python's
@@ -25,10 +26,10 @@ import math as _math
 
 _INF = _math.inf
 _NAN = _math.nan
-_LIBM = {}
+_LIBM: dict[str, Any] = {}
 
 
-def _libm(name):
+def _libm(name: str) -> Any:
     f = _LIBM.get(name)
     if f is None:
         try:
@@ -43,27 +44,27 @@ def _libm(name):
     return f
 
 
-def _wrap1(name):
-    fast = getattr(_math, name)
+def _wrap1(name: str) -> Callable[[float], float]:
+    fast: Callable[[float], float] = getattr(_math, name)
 
-    def call(x):
+    def call(x: float) -> float:
         try:
             return fast(x)
         except (ValueError, OverflowError):
-            return _libm(name)(x)
+            return float(_libm(name)(x))
 
     call.__name__ = "_" + name
     return call
 
 
-def _wrap2(name):
-    fast = getattr(_math, name)
+def _wrap2(name: str) -> Callable[[float, float], float]:
+    fast: Callable[[float, float], float] = getattr(_math, name)
 
-    def call(x, y):
+    def call(x: float, y: float) -> float:
         try:
             return fast(x, y)
         except (ValueError, OverflowError):
-            return _libm(name)(x, y)
+            return float(_libm(name)(x, y))
 
     call.__name__ = "_" + name
     return call
@@ -76,39 +77,39 @@ _exp, _log, _log10, _sqrt = _wrap1("exp"), _wrap1("log"), _wrap1("log10"), _wrap
 _atan2, _pow, _fmod = _wrap2("atan2"), _wrap2("pow"), _wrap2("fmod")
 
 
-def _floor(x):
+def _floor(x: float) -> float:
     # math.floor returns an int: keep the sign of zero (floor(-0.0) is -0.0) and inf/NaN as C does.
     return _math.copysign(float(_math.floor(x)), x) if x - x == 0.0 else x
 
 
-def _ceil(x):
+def _ceil(x: float) -> float:
     return _math.copysign(float(_math.ceil(x)), x) if x - x == 0.0 else x
 
 
-def _trunc(x):
+def _trunc(x: float) -> float:
     return _math.copysign(float(_math.trunc(x)), x) if x - x == 0.0 else x
 
 
-def _sinc(x):
+def _sinc(x: float) -> float:
     return 1.0 if x == 0.0 else _sin(x) / x
 
 
-def _sign(x):
+def _sign(x: float) -> float:
     return 1.0 if x > 0.0 else (-1.0 if x < 0.0 else 0.0)
 
 
-def _fdiv0(a, b):
+def _fdiv0(a: float, b: float) -> float:
     # IEEE division by a zero: NaN for 0/0 and NaN/0, else an infinity with the sign of a*b.
     if a != a or a == 0.0:
         return _NAN
     return _INF if _math.copysign(1.0, a) == _math.copysign(1.0, b) else -_INF
 
 
-def _fdiv(a, b):
+def _fdiv(a: float, b: float) -> float:
     return a / b if b else _fdiv0(a, b)
 
 
-def _toint(x):
+def _toint(x: float) -> int:
     # float -> int: toward zero, NaN -> 0, saturating at the 32-bit range.
     if x != x:
         return 0
@@ -119,7 +120,7 @@ def _toint(x):
     return int(x)
 
 
-def _idiv(a, b):
+def _idiv(a: int, b: int) -> int:
     # C division: truncates toward zero; x / 0 == 0; INT_MIN / -1 wraps to INT_MIN.
     if b == 0:
         return 0
@@ -129,7 +130,7 @@ def _idiv(a, b):
     return ((q + 0x80000000) & 0xFFFFFFFF) - 0x80000000
 
 
-def _imod(a, b):
+def _imod(a: int, b: int) -> int:
     # C remainder: the sign of the dividend; x % 0 == 0.
     if b == 0:
         return 0
@@ -137,38 +138,38 @@ def _imod(a, b):
     return -r if a < 0 else r
 
 
-def _iabs(a):
+def _iabs(a: int) -> int:
     return (((-a) + 0x80000000) & 0xFFFFFFFF) - 0x80000000 if a < 0 else a
 
 
-def _min(a, b):
+def _min(a: float, b: float) -> float:
     return b if b < a else a
 
 
-def _max(a, b):
+def _max(a: float, b: float) -> float:
     return b if a < b else a
 
 
-def _clamp(x, lo, hi):
+def _clamp(x: float, lo: float, hi: float) -> float:
     m = lo if x < lo else x
     return hi if hi < m else m
 
 
-def _mates_min(v):
+def _mates_min(v: list[float]) -> float:
     r = _INF
     for x in v:
         r = x if x < r else r
     return r
 
 
-def _mates_max(v):
+def _mates_max(v: list[float]) -> float:
     r = -_INF
     for x in v:
         r = x if r < x else r
     return r
 
 
-def _mates_sum(v):
+def _mates_sum(v: list[float]) -> float:
     # Left to right from 0.0 (not the builtin sum, which compensates rounding since Python 3.12).
     r = 0.0
     for x in v:
@@ -176,21 +177,21 @@ def _mates_sum(v):
     return r
 
 
-def _mates_imin(v):
+def _mates_imin(v: list[int]) -> int:
     r = 2147483647
     for x in v:
         r = x if x < r else r
     return r
 
 
-def _mates_imax(v):
+def _mates_imax(v: list[int]) -> int:
     r = -2147483648
     for x in v:
         r = x if r < x else r
     return r
 
 
-def _mates_isum(v):
+def _mates_isum(v: list[int]) -> int:
     r = 0
     for x in v:
         r = ((r + x + 0x80000000) & 0xFFFFFFFF) - 0x80000000
@@ -201,31 +202,31 @@ _mates_any = any
 _mates_all = all
 
 
-def _euler(x, d, c):
-    return [_euler(a, b, c) if type(a) is list else a + c * b for a, b in zip(x, d)]
+def _euler(x: list[Any], d: list[Any], c: float) -> list[Any]:
+    return [_euler(a, b, c) if type(a) is list else a + c * b for a, b in zip(x, d, strict=True)]
 
 
-def _deepcopy(x):
+def _deepcopy(x: list[Any]) -> list[Any]:
     return [_deepcopy(r) if type(r) is list else r for r in x]
 
 
 # --- conversion of values from outside (sensors, mates, set) -------------------------------------
 
 
-def _as_float(v):
+def _as_float(v: Any) -> float:
     return float(v)
 
 
-def _as_int(v):
+def _as_int(v: Any) -> int:
     # As the C ABI does, which carries every value as a double.
     return _toint(float(v))
 
 
-def _as_bool(v):
+def _as_bool(v: Any) -> bool:
     return bool(v)
 
 
-def _array(v, dims, conv):
+def _array(v: Any, dims: Sequence[int], conv: Callable[[Any], Any]) -> list[Any]:
     """A (nested) list of exactly dims, from any sequence; missing elements are zero."""
     n = dims[0]
     if len(dims) == 1:
@@ -238,9 +239,8 @@ def _array(v, dims, conv):
     return out
 
 
-def _flat(v):
+def _flat(v: list[Any]) -> list[float]:
     return [float(x) for row in v for x in (_flat(row) if type(row) is list else (row,))]
-
 
 # --- the controller ------------------------------------------------------------------------------
 
@@ -264,7 +264,7 @@ class Controller:
 
     __slots__ = ('ir', 'laser', 'ball_seen', 'ball_angle', 'ball_dist', 'goal_opp_seen', 'goal_opp_angle', 'goal_opp_dist', 'goal_own_seen', 'goal_own_angle', 'goal_own_dist', 'robot_seen', 'robot_angle', 'robot_dist', 'odo_x', 'odo_y', 'odo_phi', 'bumper', 'robot_id', 'ball_distance', 'obstacle', 'obstacle_side', 'attacker', 'f_go', 'f_push', 'f_avoid', 'a_go', 'a_push', 'a_avoid', 'u_go', 'w_go', 'u_push', 'w_push', 'kick_push', 'u_avoid', 'w_avoid', 'u', 'w', 'kick', '_p_GAMMA', '_p_V_MAX', '_p_K_W', '_p_K_V', '_p_NEAR_BALL', '_p_SUPPORT_DIST', '_p_OBSTACLE_DIST', '_p_KICK_ALIGN', '_p_KICK_DIST', "cycle_count")
 
-    def __init__(self, params=None):
+    def __init__(self, params: Mapping[str, Any] | None = None) -> None:
         self._p_GAMMA = 0.15
         self._p_V_MAX = 1.6
         self._p_K_W = 3.0
@@ -278,7 +278,7 @@ class Controller:
             self.set_param(name, value)
         self.reset()
 
-    def reset(self):
+    def reset(self) -> None:
         """States and statics to their initial values, the cycle count to 0; parameters stay."""
         self.ir = [0.0] * 8
         self.laser = [0.0] * 181
@@ -322,33 +322,33 @@ class Controller:
         self.cycle_count = 0
 
     @property
-    def params(self):
+    def params(self) -> dict[str, Any]:
         """The current parameter values (a copy; change them with set_param)."""
         return {name: getattr(self, attr) for name, (attr, _) in self._PARAMS.items()}
 
-    def set_param(self, name, value):
+    def set_param(self, name: str, value: Any) -> None:
         attr, base = self._PARAMS[name]
         setattr(self, attr, _CONVERT[base](value))
 
-    def get(self, name):
+    def get(self, name: str) -> Any:
         """The value of a state, or of a static as "processor.name" (arrays as new lists)."""
         attr, _, dims = self._SLOTS[name]
         value = getattr(self, attr)
         return _deepcopy(value) if dims else value
 
-    def set(self, name, value):
+    def set(self, name: str, value: Any) -> None:
         attr, base, dims = self._SLOTS[name]
         conv = _CONVERT[base]
         setattr(self, attr, _array(value, dims, conv) if dims else conv(value))
 
-    def public(self):
+    def public(self) -> dict[str, Any]:
         """The public states, for the team blackboard."""
         return {
             'ball_distance': self.ball_distance,
             'attacker': self.attacker,
         }
 
-    def trace(self):
+    def trace(self) -> list[float]:
         """Every state and static as floats, in the order of MONITOR (bools 0.0/1.0)."""
         return [
             *self.ir,
@@ -392,7 +392,7 @@ class Controller:
             self.kick,
         ]
 
-    def step(self, sensors, mates=None):
+    def step(self, sensors: Mapping[str, Any], mates: Mapping[str, Any] | None = None) -> dict[str, float]:
         """One cycle: sensors in, processors in schedule order, Euler steps, superposition."""
         # sensors: a missing sensor keeps its previous value
         _get = sensors.get
@@ -436,8 +436,8 @@ class Controller:
         robot_id = self.robot_id if _v is None else _as_int(_v)
         # the mates' public states (at most TEAM_SIZE values each; none without `mates`)
         if mates is None:
-            _m_ball_distance = []
-            _m_attacker = []
+            _m_ball_distance: list[float] = []
+            _m_attacker: list[bool] = []
         else:
             _mget = mates.get
             _v = _mget('ball_distance')

@@ -17,10 +17,10 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from codegen import ir
-from codegen.compile import build_library
 from codegen.document import StateClass
-from codegen.targets.python import monitor_table
+from codegen.targets.cpp.build import build_library
 from codegen.targets.printer import parameter_value
+from codegen.targets.python import monitor_table
 
 _D = ctypes.c_double
 _PD = ctypes.POINTER(ctypes.c_double)
