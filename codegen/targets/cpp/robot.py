@@ -2,20 +2,23 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 from codegen import ir
 from codegen.comment import comment_lines
 from codegen.document import StateClass
+from codegen.project import header_lines
 from codegen.targets import GeneratedFile
+from codegen.targets.cpp.environment import FLAGS, WARNINGS, cstr, env, note
 from codegen.targets.cpp.printer import cpp_type, float_literal
 from codegen.targets.printer import ident
+from codegen.targets.protocol.layout import layout
+
+__all__ = ["robot_files"]
 
 
-def robot_files(program: ir.Program) -> list[GeneratedFile]:
-    from codegen.project import header_lines
-    from codegen.targets.cpp import FLAGS, WARNINGS, _cstr, _env
-    from codegen.targets.protocol.layout import layout
-
-    name = ident(program.name)
+def _sensors(program: ir.Program) -> list[dict[str, Any]]:
+    """The sensors with their place in the flat row of sensor values the platform fills."""
     sensors, offset = [], 0
     for s in program.states_of(StateClass.SENSOR):
         sensors.append(
@@ -26,12 +29,16 @@ def robot_files(program: ir.Program) -> list[GeneratedFile]:
                 "base": str(s.type),
                 "size": s.type.size,
                 "offset": offset,
-                "note": (comment_lines(" ".join(x for x in (s.unit and f"[{s.unit}]", s.doc) if x)) or [""])[
-                    0
-                ][:160],
+                "note": note(s.unit, s.doc),
             }
         )
         offset += s.type.size
+    return sensors
+
+
+def robot_files(program: ir.Program) -> list[GeneratedFile]:
+    name = ident(program.name)
+    sensors = _sensors(program)
     actuators = [
         {
             "name": ident(sp.actuator),
@@ -43,22 +50,22 @@ def robot_files(program: ir.Program) -> list[GeneratedFile]:
     fields = {f.name: f.member for f in layout(program).fields}
     context = {
         "header": header_lines(program),
-        "model": _cstr(program.name),
-        "revision": _cstr(program.revision),
-        "platform": _cstr(program.platform.name),
+        "model": cstr(program.name),
+        "revision": cstr(program.revision),
+        "platform": cstr(program.platform.name),
         "name": name,
         "hpp": f"{name}.hpp",
         "cycle": float_literal(program.cycle),
         "sensors": sensors,
-        "n_values": offset,
+        "n_values": sum(s["size"] for s in sensors),
         "actuators": actuators,
         "actuator_list": ", ".join(a["name"] for a in actuators) or "none",
         "public": [{"member": ident(s.name), "field": fields[s.name]} for s in program.public],
-        "params": [{"name": _cstr(p.name), "member": ident(p.name)} for p in program.parameters],
+        "params": [{"name": cstr(p.name), "member": ident(p.name)} for p in program.parameters],
         "flags": " ".join(f for f in [*FLAGS, *WARNINGS] if not f.startswith(("-std", "-O"))),
     }
     return [
-        GeneratedFile(path, _env.get_template(f"{template}.j2").render(context))
+        GeneratedFile(path, env.get_template(f"{template}.j2").render(context))
         for path, template in (
             ("platform.hpp", "platform.hpp"),
             ("platform_sim.cpp", "platform_sim.cpp"),
