@@ -13,18 +13,11 @@ from codegen.lang.elaborate import Elaboration
 from codegen.symbols import Symbols, init_const, value_type
 
 
-def build_program(
-    doc: ModelDocument,
-    symbols: Symbols,
-    schedule: list[ir.ScheduleEntry],
-    elaborations: dict[str, Elaboration],
-    writer: dict[str, str],
-    integrated: set[str],
-    revision: str,
-) -> ir.Program:
-    platform = symbols.platform
-    activation_of: dict[str, str] = {}  # elementary behavior -> its activation state
-    behavior_of: dict[str, str] = {}  # target state -> its elementary behavior
+def _behaviors(doc: ModelDocument, symbols: Symbols) -> tuple[dict[str, str], dict[str, str], dict[str, int]]:
+    """(elementary behavior -> its activation state, target state -> its elementary behavior,
+    state -> the level of the processor that writes it)."""
+    activation_of: dict[str, str] = {}
+    behavior_of: dict[str, str] = {}
     levels: dict[str, int] = {}
     for p in doc.processors:
         if p.kind is ProcessorKind.ELEMENTARY_ACTIVATION:
@@ -34,7 +27,14 @@ def build_program(
         if p.kind is ProcessorKind.ELEMENTARY_TARGET:
             behavior_of.update(dict.fromkeys(p.writes, p.behavior))
         levels.update(dict.fromkeys(p.writes, p.effective_level))
+    return activation_of, behavior_of, levels
 
+
+def _states(
+    doc: ModelDocument, symbols: Symbols, writer: dict[str, str], integrated: set[str], levels: dict[str, int]
+) -> list[ir.State]:
+    """Sensors, then sensor variables, activations and targets, then actuators."""
+    platform = symbols.platform
     states = [
         ir.State(s.name, StateClass.SENSOR, s.value_type, s.unit, s.range, None, False, s.doc)
         for s in platform.sensors
@@ -64,7 +64,16 @@ def build_program(
         )
         for a in platform.actuators
     ]
+    return states
 
+
+def _processors(
+    doc: ModelDocument,
+    symbols: Symbols,
+    schedule: list[ir.ScheduleEntry],
+    elaborations: dict[str, Elaboration],
+) -> tuple[list[ir.Processor], list[ir.Integration]]:
+    """The processors in schedule order, and the Euler step of every derivative they write."""
     decls = {p.name: p for p in doc.processors}
     processors, integrations = [], []
     for entry in schedule[:-1]:  # the last entry is the superposition
@@ -88,7 +97,22 @@ def build_program(
         integrations += [
             ir.Integration(p.name, "static", s.name, s.type) for s in elab.statics if s.integrated
         ]
+    return processors, integrations
 
+
+def build_program(
+    doc: ModelDocument,
+    symbols: Symbols,
+    schedule: list[ir.ScheduleEntry],
+    elaborations: dict[str, Elaboration],
+    writer: dict[str, str],
+    integrated: set[str],
+    revision: str,
+) -> ir.Program:
+    platform = symbols.platform
+    activation_of, behavior_of, levels = _behaviors(doc, symbols)
+    states = _states(doc, symbols, writer, integrated, levels)
+    processors, integrations = _processors(doc, symbols, schedule, elaborations)
     superposition = []
     for a in platform.actuators:
         terms = tuple(

@@ -3,6 +3,9 @@
 `render(program)` gives `<model>.py` (and `platform_ext.py`, the platform's wrappers, when the
 model calls extension functions); `load_controller(program)` renders into a cache folder, imports
 the module and returns its `Controller` class.
+
+Each `_name(program, ...)` below gives one part of the template context as data (the printer
+gives each statement's text); controller.py.j2 and its macros decide how it is spelled.
 """
 
 from __future__ import annotations

@@ -2,7 +2,7 @@
 
 Straight-line code over local variables: states, parameters and statics are locals of `step`
 (loaded from the controller at the start, stored back at the end). Helpers with a leading `_`
-(defined in the module template) implement what Python's operators do differently from C.
+(runtime.py, copied into every controller) implement what Python's operators do differently from C.
 """
 
 from __future__ import annotations
