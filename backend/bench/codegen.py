@@ -65,7 +65,7 @@ def generation_times(program, repeats: int) -> dict[str, float]:
 
 def compile_times(program) -> dict[str, float]:
     """Seconds for g++ to build, from scratch (no cache), the model's shared library (the model and
-    its C ABI as one translation unit, as codegen.compile does) and the robot program."""
+    its C ABI as one translation unit, as codegen.targets.cpp.build does) and the robot program."""
     from codegen.targets import protocol
     from codegen.targets.cpp import render
     from codegen.targets.cpp.build import FLAGS, WARNINGS, run_compiler
