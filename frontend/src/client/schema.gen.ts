@@ -599,6 +599,37 @@ export interface components {
             /** Url */
             url: string;
         };
+        /** BenchmarkParams */
+        BenchmarkParams: {
+            /**
+             * Against
+             * @description the revision (of the same model) to compare with
+             */
+            against: number;
+            /** @default python */
+            controller?: components["schemas"]["Controller"];
+            /**
+             * Scenario
+             * @default penalty
+             */
+            scenario?: string;
+            /**
+             * Seconds
+             * @default null
+             */
+            seconds?: number | null;
+            /**
+             * Seeds
+             * @default 5
+             */
+            seeds?: number;
+            /**
+             * Team
+             * @description the scenario team that runs the revisions
+             * @default 0
+             */
+            team?: number;
+        };
         /** Body_import_model_api_models_import_post */
         Body_import_model_api_models_import_post: {
             /**
@@ -646,6 +677,10 @@ export interface components {
             /** Name */
             name: string;
         };
+        /** BuildParams */
+        BuildParams: Record<string, never>;
+        /** CheckParams */
+        CheckParams: Record<string, never>;
         /**
          * CheckResult
          * @description The answer of `dd-designer check --json`.
@@ -721,6 +756,12 @@ export interface components {
             detail: string;
             head: components["schemas"]["RevisionPublic"];
         };
+        /**
+         * Controller
+         * @description How a simulated robot runs its model: the generated Python or the compiled C++.
+         * @enum {string}
+         */
+        Controller: "python" | "cpp";
         /** Diagnostic */
         Diagnostic: {
             /** Code */
@@ -823,6 +864,16 @@ export interface components {
             states: (number[] | null)[];
             /** Time */
             time: number;
+        };
+        /** GenerateParams */
+        GenerateParams: {
+            /**
+             * Targets
+             * @default [
+             *       "all"
+             *     ]
+             */
+            targets?: components["schemas"]["Target"][];
         };
         /** HTTPValidationError */
         HTTPValidationError: {
@@ -1518,6 +1569,44 @@ export interface components {
             /** Processor */
             processor: string;
         };
+        /** SimulateParams */
+        SimulateParams: {
+            /** @default python */
+            controller?: components["schemas"]["Controller"];
+            /**
+             * Scenario
+             * @default penalty
+             */
+            scenario?: string;
+            /**
+             * Seconds
+             * @default null
+             */
+            seconds?: number | null;
+            /**
+             * Seed
+             * @default null
+             */
+            seed?: number | null;
+            /**
+             * Speed
+             * @description times real time; 0: as fast as it goes
+             * @default 0
+             */
+            speed?: number;
+            /**
+             * Stream
+             * @description stream the run to /ws/runs/job-{id} while it runs
+             * @default true
+             */
+            stream?: boolean;
+            /**
+             * Team
+             * @description the scenario team that runs this model
+             * @default 0
+             */
+            team?: number;
+        };
         /** StatesDiff */
         StatesDiff: {
             /** Added */
@@ -1527,6 +1616,12 @@ export interface components {
             /** Removed */
             removed: string[];
         };
+        /**
+         * Target
+         * @description What a generate job writes (codegen/targets/); `all` stands for every one.
+         * @enum {string}
+         */
+        Target: "python" | "cpp" | "protocol" | "docs" | "monitor" | "all";
         /** TokenCreate */
         TokenCreate: {
             /** Name */
@@ -1618,19 +1713,24 @@ export interface components {
     pathItems: never;
 }
 export type SchemaArtifactPublic = components['schemas']['ArtifactPublic'];
+export type SchemaBenchmarkParams = components['schemas']['BenchmarkParams'];
 export type SchemaBodyImportModelApiModelsImportPost = components['schemas']['Body_import_model_api_models_import_post'];
 export type SchemaBodyImportRevisionApiModelsModelIdRevisionsImportPost = components['schemas']['Body_import_revision_api_models__model_id__revisions_import_post'];
 export type SchemaBranchPublic = components['schemas']['BranchPublic'];
+export type SchemaBuildParams = components['schemas']['BuildParams'];
+export type SchemaCheckParams = components['schemas']['CheckParams'];
 export type SchemaCheckResult = components['schemas']['CheckResult'];
 export type SchemaCodeEditMessage = components['schemas']['CodeEditMessage'];
 export type SchemaCommentCreate = components['schemas']['CommentCreate'];
 export type SchemaCommentPublic = components['schemas']['CommentPublic'];
 export type SchemaConflict = components['schemas']['Conflict'];
+export type SchemaController = components['schemas']['Controller'];
 export type SchemaDiagnostic = components['schemas']['Diagnostic'];
 export type SchemaDiff = components['schemas']['Diff'];
 export type SchemaDraftMessage = components['schemas']['DraftMessage'];
 export type SchemaFieldChange = components['schemas']['FieldChange'];
 export type SchemaFrame = components['schemas']['Frame'];
+export type SchemaGenerateParams = components['schemas']['GenerateParams'];
 export type SchemaHttpValidationError = components['schemas']['HTTPValidationError'];
 export type SchemaIngestBatch = components['schemas']['IngestBatch'];
 export type SchemaIngestError = components['schemas']['IngestError'];
@@ -1676,7 +1776,9 @@ export type SchemaRunFrames = components['schemas']['RunFrames'];
 export type SchemaRunMessage = components['schemas']['RunMessage'];
 export type SchemaRunPublic = components['schemas']['RunPublic'];
 export type SchemaScheduleEntry = components['schemas']['ScheduleEntry'];
+export type SchemaSimulateParams = components['schemas']['SimulateParams'];
 export type SchemaStatesDiff = components['schemas']['StatesDiff'];
+export type SchemaTarget = components['schemas']['Target'];
 export type SchemaTokenCreate = components['schemas']['TokenCreate'];
 export type SchemaTokenCreated = components['schemas']['TokenCreated'];
 export type SchemaTokenPublic = components['schemas']['TokenPublic'];
@@ -3308,6 +3410,7 @@ type ReadonlyArray<T> = [
 ] ? Readonly<Exclude<T, undefined>> : Readonly<Exclude<T, undefined>[]>;
 export const pathsApiModelsModel_idExportGetParametersQueryFormatValues: ReadonlyArray<FlattenedDeepRequired<paths>["/api/models/{model_id}/export"]["get"]["parameters"]["query"]["format"]> = ["yaml", "json"];
 export const body_import_model_api_models_import_postVisibilityValues: ReadonlyArray<FlattenedDeepRequired<components>["schemas"]["Body_import_model_api_models_import_post"]["visibility"]> = ["private", "users"];
+export const controllerValues: ReadonlyArray<FlattenedDeepRequired<components>["schemas"]["Controller"]> = ["python", "cpp"];
 export const diagnosticSeverityValues: ReadonlyArray<FlattenedDeepRequired<components>["schemas"]["Diagnostic"]["severity"]> = ["error", "warning", "info"];
 export const jobKindValues: ReadonlyArray<FlattenedDeepRequired<components>["schemas"]["JobKind"]> = ["check", "generate", "build", "simulate", "benchmark"];
 export const jobStateValues: ReadonlyArray<FlattenedDeepRequired<components>["schemas"]["JobState"]> = ["queued", "running", "succeeded", "failed", "cancelled"];
@@ -3327,3 +3430,4 @@ export const revisionSummaryReview_stateValues: ReadonlyArray<FlattenedDeepRequi
 export const runDescribeTypeValues: ReadonlyArray<FlattenedDeepRequired<components>["schemas"]["RunDescribe"]["type"]> = ["describe"];
 export const runEndTypeValues: ReadonlyArray<FlattenedDeepRequired<components>["schemas"]["RunEnd"]["type"]> = ["end"];
 export const runFramesTypeValues: ReadonlyArray<FlattenedDeepRequired<components>["schemas"]["RunFrames"]["type"]> = ["frames"];
+export const targetValues: ReadonlyArray<FlattenedDeepRequired<components>["schemas"]["Target"]> = ["python", "cpp", "protocol", "docs", "monitor", "all"];
