@@ -1,39 +1,13 @@
 // What the start form sends: the body of POST /api/models/{id}/jobs ({kind, revision, params}),
-// with the params of each kind as the service takes them (GenerateParams, SimulateParams, BenchmarkParams). An
-// empty optional field is left out, so that the service's default applies (the scenario's length,
-// its seed).
+// with the params of each kind as the service takes them (Schemas["GenerateParams"],
+// ["SimulateParams"], ["BenchmarkParams"]). An empty optional field is left out, so that the
+// service's default applies (the scenario's length, its seed).
 import type { Schemas } from "../api";
-import { jobKindValues } from "../client/schema.gen";
-
-// BRIDGE until the generated client carries Target, Controller and the *Params schemas
-// (backend/jobs/wire.py; not in the OpenAPI components yet, since no route names them).
-const targetValues = ["python", "cpp", "protocol", "docs", "monitor", "all"] as const;
-const controllerValues = ["python", "cpp"] as const;
-interface ParamsBridge {
-  GenerateParams: { targets?: (typeof targetValues)[number][] };
-  SimulateParams: {
-    scenario?: string;
-    seconds?: number | null;
-    seed?: number | null;
-    controller?: (typeof controllerValues)[number];
-    team?: number;
-    stream?: boolean;
-    speed?: number;
-  };
-  BenchmarkParams: {
-    against: number;
-    scenario?: string;
-    seconds?: number | null;
-    seeds?: number;
-    controller?: (typeof controllerValues)[number];
-    team?: number;
-  };
-}
-type Wire = Schemas & ParamsBridge;
+import { controllerValues, jobKindValues, targetValues } from "../client/schema.gen";
 
 export type JobKind = Schemas["JobKind"];
-export type Target = NonNullable<Wire["GenerateParams"]["targets"]>[number];
-export type Controller = NonNullable<Wire["SimulateParams"]["controller"]>;
+export type Target = NonNullable<Schemas["GenerateParams"]["targets"]>[number];
+export type Controller = NonNullable<Schemas["SimulateParams"]["controller"]>;
 
 export const KINDS: readonly JobKind[] = jobKindValues;
 /** The real targets, one checkbox each; the form adds "all", which stands for every one. */
@@ -88,9 +62,9 @@ function defined<P extends object>(params: P): P {
 
 // `against` is required by the service; a model without another revision sends none, and the
 // refusal names the field.
-type BenchmarkForm = Omit<Wire["BenchmarkParams"], "against"> & { against?: number };
+type BenchmarkForm = Omit<Schemas["BenchmarkParams"], "against"> & { against?: number };
 
-function simulateParams(form: JobForm): Wire["SimulateParams"] {
+function simulateParams(form: JobForm): Schemas["SimulateParams"] {
   return defined({
     scenario: form.scenario,
     seconds: number(form.seconds),
@@ -118,7 +92,7 @@ export function jobBody(form: JobForm): Schemas["JobCreate"] {
   const body: Schemas["JobCreate"] = { kind: form.kind };
   if (form.revision !== "") body.revision = Number(form.revision);
   if (form.kind === "generate") {
-    const params: Wire["GenerateParams"] = { targets: form.targets };
+    const params: Schemas["GenerateParams"] = { targets: form.targets };
     body.params = params;
   } else if (form.kind === "simulate") {
     body.params = simulateParams(form);
