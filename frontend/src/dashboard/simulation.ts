@@ -1,9 +1,8 @@
 // What the monitor's start form sends: POST /api/models/{id}/jobs with a JobCreate of kind
 // simulate whose params are Schemas["SimulateParams"], streamed to the run `job-{id}`.
 import type { Schemas } from "../api";
-import type { controllerValues } from "../client/schema.gen";
 
-export type Controller = (typeof controllerValues)[number];
+export type Controller = Schemas["Controller"];
 
 /** The form's fields as typed (numbers as text, `model` the id of the model picked). */
 export interface SimulationForm {
