@@ -5,7 +5,7 @@ import { EditorState, type Text } from "@codemirror/state";
 import { EditorView, basicSetup } from "codemirror";
 import { useEffect, useRef } from "react";
 import type { Schemas } from "../api";
-import { equations } from "./equations";
+import { equationColours, equations } from "./equations";
 import styles from "./CodePanel.module.css";
 
 type Diagnostic = Schemas["Diagnostic"];
@@ -50,6 +50,7 @@ export default function CodePanel({ name, code, diagnostics, reveal, onChange }:
         extensions: [
           basicSetup,
           equations,
+          equationColours,
           linter(null), // diagnostics come from the service (setDiagnostics), not from a local source
           lintGutter(),
           EditorView.updateListener.of((update) => {

@@ -20,7 +20,7 @@ function tokens(...lines: string[]): [string, string][] {
 describe("the equation language's tokens", () => {
   it("tells derivatives, variables, numbers, constants and operators apart", () => {
     expect(tokens("a' = -a + 2.5e-1 * PI;")).toEqual([
-      ["a", "definition"],
+      ["a", "variableName.definition"],
       ["'", "operator"],
       ["=", "operator"],
       ["-", "operator"],

@@ -1,6 +1,7 @@
 // Highlighting of the equation language (codegen/lang/grammar.lark): a C-like stream tokenizer,
 // with the keywords and constants of codegen/names.py (client/language.gen.ts).
-import { StreamLanguage, type StreamParser } from "@codemirror/language";
+import { HighlightStyle, StreamLanguage, syntaxHighlighting, type StreamParser } from "@codemirror/language";
+import { tags } from "@lezer/highlight";
 import { CONSTANTS, KEYWORDS } from "../client/language.gen";
 
 const TYPES = new Set(["float", "int", "bool"]);
@@ -40,7 +41,8 @@ export const equationsParser: StreamParser<TokenizerState> = {
       if (STATEMENT_KEYWORDS.has(word)) return "keyword";
       if (TYPES.has(word)) return "typeName";
       if (BUILT_IN_CONSTANTS.has(word)) return "atom";
-      if (stream.peek() === "'") return "definition"; // x' = ... : a derivative
+      // x' = ... : a derivative ("definition" alone is a modifier, which CodeMirror ignores with a warning)
+      if (stream.peek() === "'") return "variableName.definition";
       return "variableName";
     }
     stream.next();
@@ -50,3 +52,15 @@ export const equationsParser: StreamParser<TokenizerState> = {
 };
 
 export const equations = StreamLanguage.define(equationsParser);
+
+// The colours of the tokens from the design tokens, so that code reads in the light and the dark theme.
+export const equationColours = syntaxHighlighting(
+  HighlightStyle.define([
+    { tag: tags.comment, color: "var(--muted)", fontStyle: "italic" },
+    { tag: tags.keyword, color: "var(--kind-higher-activation)" },
+    { tag: tags.typeName, color: "var(--kind-elementary-activation)" },
+    { tag: tags.atom, color: "var(--kind-elementary-target)" },
+    { tag: tags.number, color: "var(--kind-sensor-filter)" },
+    { tag: tags.definition(tags.variableName), color: "var(--accent)" },
+  ]),
+);
