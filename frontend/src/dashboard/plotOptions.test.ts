@@ -28,8 +28,8 @@ describe("plotColors", () => {
 
 describe("seriesColor", () => {
   it("names a token, the same for the legend as for the line, in turn", () => {
-    expect(seriesColor(0)).toBe("var(--class-activation)");
-    expect(seriesColor(1)).toBe("var(--accent)");
+    expect(seriesColor(0)).toBe("var(--series-1)");
+    expect(seriesColor(1)).toBe("var(--series-2)");
     expect(seriesColor(SERIES_TOKENS.length)).toBe(seriesColor(0));
   });
 });

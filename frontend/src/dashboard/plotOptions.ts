@@ -15,17 +15,17 @@ const LEFT = 3 as uPlot.Axis.Side;
 
 /** The tokens the series are drawn in, in turn (a ninth series takes the first again). */
 export const SERIES_TOKENS: readonly string[] = [
-  "--class-activation",
-  "--accent",
-  "--class-target",
-  "--class-sensor",
-  "--class-actuator",
-  "--kind-higher-activation",
-  "--class-internal",
-  "--warning",
+  "--series-1",
+  "--series-2",
+  "--series-3",
+  "--series-4",
+  "--series-5",
+  "--series-6",
+  "--series-7",
+  "--series-8",
 ];
 
-/** The token of the `i`-th series, as a CSS value: seriesColor(0) -> "var(--class-activation)". */
+/** The token of the `i`-th series, as a CSS value: seriesColor(0) -> "var(--series-1)". */
 export function seriesColor(i: number): string {
   return `var(${SERIES_TOKENS[i % SERIES_TOKENS.length]})`;
 }
