@@ -12,7 +12,6 @@ import {
   findState,
   isMapping,
   sensorsOf,
-  textOf,
   type ModelDocument,
   type PlatformDocument,
 } from "./document";
@@ -43,7 +42,7 @@ async function platformOf(document: ModelDocument, signal: AbortSignal): Promise
 
 function stateInfo(draft: ModelDocument, platform: PlatformDocument | null, name: string): StateInfo {
   const declared = findState(draft, name);
-  if (declared) return { cls: String(declared.class), actuator: textOf(declared, "actuator") };
+  if (declared) return { cls: String(declared.class) };
   if (sensorsOf(platform).some((s) => s.name === name)) return { cls: "sensor" };
   if (actuatorsOf(platform).some((a) => a.name === name)) return { cls: "actuator" };
   return { cls: "unknown" };

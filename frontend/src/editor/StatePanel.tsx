@@ -11,10 +11,9 @@ import styles from "./SidePanel.module.css";
 const STATE_TYPES = ["float", "int", "bool", "float[8]", "int[4]", "bool[4]"];
 type Fields = Record<string, FieldValue>;
 
-/** What the graph knows of a state: its class (see graph.ts's StateData) and its actuator. */
+/** What the editor knows of a state: its class (see graph.ts's StateData). */
 export interface StateInfo {
   cls: string;
-  actuator?: string | undefined;
 }
 
 const isStateClass = (cls: string): cls is StateClass => (STATE_CLASSES as readonly string[]).includes(cls);
