@@ -105,9 +105,9 @@ function ModelPage() {
       {tab === "review" ? (
         <Review key={modelId} modelId={modelId} route={rest} user={user} />
       ) : tab === "jobs" ? (
-        <Jobs key={modelId} modelId={modelId} route={rest} user={user} />
+        <Jobs key={modelId} modelId={modelId} route={rest} />
       ) : (
-        <Editor key={modelId} modelId={modelId} user={user} />
+        <Editor key={modelId} modelId={modelId} />
       )}
     </>
   );

@@ -1,5 +1,4 @@
 // A model's jobs (#/models/ID/jobs): start one, the list of them; #/models/ID/jobs/JOB is one job.
-import type { Schemas } from "../api";
 import JobList from "./JobList";
 import JobPage from "./JobPage";
 import StartJob from "./StartJob";
@@ -9,8 +8,6 @@ interface JobsProps {
   modelId: number;
   /** the address's parts after "jobs": [] for the list, [JOB] for one job */
   route: string[];
-  /** who is signed in (the shell passes it to every model page; the service decides what they may do) */
-  user?: Schemas["UserPublic"];
 }
 
 export default function Jobs({ modelId, route }: JobsProps) {
