@@ -101,32 +101,3 @@ export function socketUrl(path: string): string {
   const scheme = window.location.protocol === "https:" ? "wss:" : "ws:";
   return `${scheme}//${window.location.host}${path}`;
 }
-
-// TRANSITIONAL (removed once the last caller uses `client`): the untyped request of the JS era.
-interface LegacyOptions {
-  method?: string;
-  body?: unknown;
-  signal?: AbortSignal;
-  keepFloats?: boolean;
-}
-export async function api(path: string, options: LegacyOptions = {}): Promise<any> { // eslint-disable-line @typescript-eslint/no-explicit-any -- transitional
-  const { method = "GET", body, signal, keepFloats = false } = options;
-  const json = body !== undefined && !(body instanceof FormData);
-  const init: RequestInit = {
-    method,
-    headers: json ? { "Content-Type": "application/json" } : {},
-    body: json ? JSON.stringify(body) : body,
-    signal: signal ?? null,
-    credentials: "same-origin",
-  };
-  const response = await reachService(new Request(`/api${path}`, init));
-  const text = await response.text();
-  let data: unknown;
-  try {
-    data = text ? (keepFloats ? parseKeepingFloats(text) : JSON.parse(text)) : null;
-  } catch {
-    data = text;
-  }
-  if (!response.ok) throw new ApiError(response.status, describeError(data, response.status), data);
-  return data;
-}
