@@ -14,8 +14,8 @@ from typing import Any
 from codegen.check import check_document
 from codegen.loading import LoadError, read_structured
 from sim.document import ScenarioError
-from sim.engine import Controller, ControllerFactory
 from sim.scenario import Scenario, TeamEntry
+from sim.teams import Controller, ControllerFactory
 
 REPOSITORY = Path(__file__).resolve().parent.parent
 KINDS = ("python", "cpp")

@@ -1,112 +1,42 @@
 """The fixed-step loop of DDSim: sensors, controllers, team communication, world, referee, shots.
 
-Controllers are anything that follows `Controller` (the generated Python module, the generated
-C++ through ctypes, or a plain class in a test); the engine gets them from a factory
-`controller_factory(team, robot_index)` given by the caller, one per robot.
+Controllers are anything that follows `sim.teams.Controller` (the generated Python module, the
+generated C++ through ctypes, or a plain class in a test); the engine gets them from a factory
+`controller_factory(team, robot_index)` given by the caller, one per robot. Teams whose compiled
+controllers the native kernel can run go through `sim.native_stage.NativeStage`.
 """
 
-import ctypes
 import math
 import time as clock
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable
 from dataclasses import dataclass
 from dataclasses import field as dataclass_field
 from math import isfinite
 from pathlib import Path
-from typing import Any, Protocol
 
 import numpy as np
 
-from sim import native
-from sim.blackboard import NativeBlackboard, TeamBlackboard
+from sim.fault import ACTUATORS, ControllerFault, MissingActuator, actuator_fault, state_name
 from sim.field import Field
+from sim.native_stage import NativeStage
 from sim.noise import generators
 from sim.platform import RobotPlatform, load_platform
 from sim.referee import GoalScored, Referee
-from sim.scenario import Scenario, TeamEntry
+from sim.scenario import RobotEntry, Scenario
 from sim.sensors import Sensors
 from sim.shots import ShotResult, ShotRunner
+from sim.teams import Controller, ControllerFactory, Team, build_teams
 from sim.trace import TraceWriter
 from sim.world import World
 
-ACTUATORS = ("u", "w", "kick")
 IDLE = (0.0, 0.0, 0.0)  # the command row of a robot that is not on the field
-
-
-class Controller(Protocol):
-    """One robot's behavior system as the simulator drives it, once per cycle."""
-
-    monitor: Any  # a JSON-able description of the states (for the trace and the viewer), or None
-
-    def reset(self) -> None: ...
-
-    def step(
-        self, sensors: Mapping[str, Any], mates: Mapping[str, Sequence[float]] | None
-    ) -> Mapping[str, float]: ...
-
-    def public(self) -> Mapping[str, float]: ...
-
-    def trace(self) -> Sequence[float]: ...
-
-
-class NativeController(Controller, Protocol):
-    """What a compiled controller offers so that the simulator's kernel runs it (the C++
-    controllers do): the engine runs a team whose controllers all offer it, on the native kernel,
-    in one call per cycle (`dds_team_cycle`: blackboard, controller cycles, commands), when the
-    sensor frame has every sensor of `INPUT_LAYOUT`.
-
-    - `INPUT_LAYOUT`: the sensors as one flat float64 row, (name, offset, size) per sensor (the
-      engine packs every robot's readings into a buffer of such rows each cycle);
-    - `native_member()`: the fields of `TeamMember` in sim/native/board.cpp that the controller
-      owns (its handle, the address of its `ddc_cycle_out`, its buffers, the actuator indices of
-      u, w and kick).
-    It must give exactly what `step`, `public` and `trace` give for the same readings and mates."""
-
-    FAST: bool
-    INPUT_LAYOUT: tuple[tuple[str, int, int], ...]
-    PUBLIC: tuple[str, ...]
-
-    def native_member(self) -> dict[str, int]: ...
-
-
-ControllerFactory = Callable[[TeamEntry, int], Controller]
-
-
-class MissingActuator(Exception):
-    """A controller's outputs lack an actuator (turned into a ControllerFault)."""
-
-
-class ControllerFault(Exception):
-    """A controller raised or produced a value that is not a finite number; the run stopped."""
-
-    def __init__(self, team: str, robot: int, cycle: int, time: float, what: str, value: Any = None):
-        super().__init__(team, robot, cycle, what)
-        self.team, self.robot, self.cycle, self.time, self.what, self.value = (
-            team,
-            robot,
-            cycle,
-            time,
-            what,
-            value,
-        )
-        self.trace_path: Path | None = None
-
-    def __str__(self) -> str:
-        text = f"controller of {self.team} robot {self.robot} at cycle {self.cycle} (t = {self.time:.2f} s): {self.what}"
-        return text if self.value is None else f"{text} = {self.value!r}"
-
-    def public(self) -> dict:
-        return {
-            "team": self.team,
-            "robot": self.robot,
-            "cycle": self.cycle,
-            "time": self.time,
-            "what": self.what,
-        }
+Placement = tuple[int, int, RobotEntry]  # (team index, robot index in the team, robot entry)
 
 
 @dataclass
 class RunResult:
+    """What a run gives: its metrics, the shot results, where the trace went and the fault, if any."""
+
     metrics: dict
     shots: list[ShotResult] = dataclass_field(default_factory=list)
     trace_path: Path | None = None
@@ -130,62 +60,46 @@ class Engine:
         self.dt = scenario.cycle
         self.total_cycles = round(scenario.seconds / self.dt)
         streams = generators(scenario.seed)
-        # (team index, robot index in team, robot entry) for every robot, in world order.
-        self.robots = [(t, i, r) for t, team in enumerate(scenario.teams) for i, r in enumerate(team.robots)]
-        self.world = World(
-            field,
-            self.platform,
-            [r.pose for _, _, r in self.robots],
-            [t for t, _, _ in self.robots],
-            [team.name for team in scenario.teams],
-            self.dt,
-        )
-        self.world.place_ball(scenario.ball.pos, scenario.ball.vel)
-        self.world.active[:] = [r.join <= 0.0 for _, _, r in self.robots]
+        # Every robot in world order (team by team): the order of the world's and the trace's arrays.
+        self.robots: list[Placement] = [
+            (t, i, r) for t, team in enumerate(scenario.teams) for i, r in enumerate(team.robots)
+        ]
+        self.world = _world(scenario, field, self.platform, self.robots)
         self._next_change = 0.0  # time of the next join or leave
         self.sensors = Sensors(
             self.world, streams["sensors"] if scenario.noise else None, self.platform.vision
         )
         self.referee = Referee(self.world)
-        self.controllers = [controller_factory(scenario.teams[t], i) for t, i, _ in self.robots]
+        self.controllers: list[Controller] = [
+            controller_factory(scenario.teams[t], i) for t, i, _ in self.robots
+        ]
         for ctrl in self.controllers:
             ctrl.reset()
         widths = [len(ctrl.trace()) for ctrl in self.controllers]
         self.writer = TraceWriter(self.total_cycles, len(self.robots), widths, len(field.goals))
         self._state_columns = np.arange(self.writer.states.shape[2]) < np.array(widths)[:, None]
-        frame_names = set(self.sensors.names)
-        c = scenario.comm
-        self.blackboards: list[TeamBlackboard | NativeBlackboard] = []
-        self._teams: list[_Team] = []
-        for t, team in enumerate(scenario.teams):
-            members = [j for j, (tj, _, _) in enumerate(self.robots) if tj == t]
-            layouts = [_native_input(self.controllers[j], frame_names) for j in members]
-            on_kernel = bool(members) and native.enabled() and all(f is not None for f in layouts)
-            kind = NativeBlackboard if on_kernel else TeamBlackboard
-            board = kind(len(team.robots), self.dt, c.latency, c.loss, streams["comm"], c.stale)
-            for j in members:
-                board.declare(self.controllers[j].public())
-                if not self.world.active[j]:
-                    board.leave(self.robots[j][1])
-            self.blackboards.append(board)
-            self._teams.append(
-                _Team(t, members[0] if members else 0, len(members), layouts if on_kernel else None)
-            )
+        self.teams = build_teams(
+            scenario, self.controllers, self.world.active, self.sensors.names, self.dt, streams["comm"]
+        )
+        self.blackboards = [team.board for team in self.teams]
         self._command = np.zeros((len(self.robots), 3))  # (u, w, kick) per robot, filled in place
-        self._native = _NativeStage(self) if any(team.layouts for team in self._teams) else None
+        self.native = self._native_stage()
         self._finite = np.empty(self.writer.states.shape[1:], dtype=bool)
         self._checked: tuple[bytes, np.ndarray] | None = None
         self.teams_scored = [g.defended_by for g in field.goals]
-        self.shots: ShotRunner | None = None
-        if scenario.shots is not None:
-            goal = next(g for g in field.goals if g.name == scenario.shots.goal)
-            defenders = [scenario.teams[t].name == goal.defended_by for t, _, _ in self.robots]
-            self.shots = ShotRunner(scenario.shots, goal, self.world, np.array(defenders))
-            self.shots.begin()
+        self.shots = _shots(scenario, field, self.world, self.robots)
         self.cycle = 0
         self.fault: ControllerFault | None = None
         self.frame = None
         self._wall = 0.0
+
+    def _native_stage(self) -> NativeStage | None:
+        """The kernel's stage for the teams it runs, or None when every team takes the generic path."""
+        teams = [team for team in self.teams if team.layouts is not None]
+        if not teams:
+            return None
+        states, active = self.writer.states, self.world.active
+        return NativeStage(teams, self.controllers, states, self._command, active, self._actuator_fault)
 
     @property
     def finished(self) -> bool:
@@ -203,14 +117,16 @@ class Engine:
         for board in self.blackboards:
             board.deliver(k)
         self.frame = frame = self.sensors.read()  # kept for viewers (laser rays)
-        if self._native is not None:
-            self._native.pack(frame)
+        if self.native is not None:
+            if w.active is not self.native.active:
+                raise RuntimeError("world.active was replaced: the native stage holds its address")
+            self.native.pack(frame)
         states: list = [None] * w.n
         try:
             readings = None  # per-robot dictionaries, only built for the teams off the kernel
-            for team in self._teams:
+            for team in self.teams:
                 if team.layouts is not None:
-                    self._native.run(team, k)
+                    self.native.run(team, k)
                     continue
                 if readings is None:
                     readings = frame.robots(lists=True)  # lists: the controllers convert them faster
@@ -225,8 +141,7 @@ class Engine:
         finite = np.isfinite(self.writer.states[k], out=self._finite)
         if np.less(finite, self._checked_columns(), out=finite).any():
             self.writer.count -= 1  # the trace keeps the complete cycles before the fault
-            bad = ~np.isfinite(self.writer.states[k]) & self._state_columns & w.active[:, None]
-            self.fault = self._state_fault(bad, k)
+            self.fault = self._state_fault(k)
             return False
         w.step(self._command)
         event = self.referee.observe()
@@ -240,22 +155,22 @@ class Engine:
         self.cycle += 1
         return True
 
-    def _run_team(self, team: "_Team", readings: list[dict], states: list, k: int) -> None:
+    def _run_team(self, team: Team, readings: list[dict], states: list, k: int) -> None:
         """The generic path of a team: step, public and trace of each robot through Python."""
         rows = []  # one numpy assignment for all commands: a row at a time costs more
         active = self.world.active.tolist()
-        for j in range(team.start, team.start + team.size):
+        for j in team.robots:
             if not active[j]:
                 rows.append(IDLE)
                 continue
-            row, states[j] = self._run_controller(j, team.index, self.robots[j][1], readings[j], k)
+            row, states[j] = self._run_controller(team, j, readings[j], k)
             rows.append(row)
         if rows:
             self._command[team.start : team.start + team.size] = rows
 
-    def _run_controller(self, j: int, t: int, i: int, reading: dict, k: int):
-        ctrl = self.controllers[j]
-        board = self.blackboards[t]
+    def _run_controller(self, team: Team, j: int, reading: dict, k: int):
+        """Robot `j`'s command row and trace values of cycle `k`, its public values published."""
+        ctrl, board, i = self.controllers[j], team.board, j - team.start
         try:
             out = ctrl.step(reading, board.mates(i, k))
             try:
@@ -267,21 +182,17 @@ class Engine:
             board.publish(k, i, ctrl.public())
             values = ctrl.trace()
         except MissingActuator as missing:
-            team = self.scenario.teams[t].name
-            raise ControllerFault(team, i, k, k * self.dt, f"actuator {missing.args[0]} missing") from None
+            what = f"actuator {missing.args[0]} missing"
+            raise ControllerFault(team.name, i, k, k * self.dt, what) from None
         except Exception as error:
-            team = self.scenario.teams[t].name
-            raise ControllerFault(
-                team, i, k, k * self.dt, f"raised {type(error).__name__}: {error}"
-            ) from error
+            what = f"raised {type(error).__name__}: {error}"
+            raise ControllerFault(team.name, i, k, k * self.dt, what) from error
         if not (isfinite(row[0]) and isfinite(row[1]) and isfinite(row[2])):
-            self._actuator_fault(t, i, k, row)
+            raise self._actuator_fault(team, i, k, row)
         return row, values
 
-    def _actuator_fault(self, t: int, i: int, k: int, row) -> None:
-        name = next(n for n, v in zip(ACTUATORS, row, strict=True) if not math.isfinite(v))
-        value = row[ACTUATORS.index(name)]
-        raise ControllerFault(self.scenario.teams[t].name, i, k, k * self.dt, f"actuator {name}", value)
+    def _actuator_fault(self, team: Team, i: int, k: int, row) -> ControllerFault:
+        return actuator_fault(team.name, i, k, k * self.dt, row)
 
     def _checked_columns(self) -> np.ndarray:
         """The state columns the NaN check looks at: those of the active robots (cached per `active`)."""
@@ -290,7 +201,9 @@ class Engine:
             self._checked = (key, self._state_columns & self.world.active[:, None])
         return self._checked[1]
 
-    def _state_fault(self, bad: np.ndarray, k: int) -> ControllerFault:
+    def _state_fault(self, k: int) -> ControllerFault:
+        """The fault of the first state of cycle `k` that is not finite (of an active robot)."""
+        bad = ~np.isfinite(self.writer.states[k]) & self._state_columns & self.world.active[:, None]
         j, index = (int(v) for v in np.argwhere(bad)[0])
         t, i, _ = self.robots[j]
         name = state_name(self.controllers[j].monitor, index)
@@ -373,85 +286,27 @@ class Engine:
         return self.writer.save(path, team_of_robot, meta)
 
 
-@dataclass
-class _Team:
-    """A team's robots in world order (start .. start + size) and, when the native kernel runs
-    them, the input layout and row width of each (None: the generic path)."""
-
-    index: int
-    start: int
-    size: int
-    layouts: list[tuple] | None
-
-
-class _NativeStage:
-    """The teams of compiled controllers on the native kernel: every robot's readings packed into a
-    persistent buffer per input layout, and per team one `dds_team_cycle` call per cycle."""
-
-    def __init__(self, engine: "Engine"):
-        self.engine = engine
-        self._lib = native.library()
-        world, states = engine.world, engine.writer.states
-        # States, commands and the active flags stay where they are: their addresses are taken once.
-        self._keep = (states, engine._command, world.active)
-        teams = [team for team in engine._teams if team.layouts is not None]
-        shapes = dict.fromkeys(f for team in teams for f in team.layouts)
-        self.buffers = {(layout, width): np.zeros((world.n, width)) for layout, width in shapes}
-        self._members: dict[int, tuple] = {}
-        for team in teams:
-            board = engine.blackboards[team.index]
-            members = (native.TeamMember * team.size)()
-            names = []
-            for m, j in enumerate(range(team.start, team.start + team.size)):
-                ctrl = engine.controllers[j]
-                layout, width = team.layouts[m]
-                buffer = self.buffers[(layout, width)]
-                names.append(board.columns(ctrl.PUBLIC))
-                fields = ctrl.native_member()
-                fields["inputs"] = buffer.ctypes.data + j * buffer.strides[0]
-                fields["trace"] = states.ctypes.data + j * states.strides[1]
-                fields["names"] = names[-1].ctypes.data
-                for name, value in fields.items():
-                    setattr(members[m], name, value)
-            self._members[team.index] = (
-                board.address,
-                ctypes.addressof(members),
-                members,
-                names,
-                world.active.ctypes.data + team.start * world.active.strides[0],
-                engine._command.ctypes.data + team.start * engine._command.strides[0],
-            )
-        self._trace_stride = states.strides[0]
-
-    def pack(self, frame) -> None:
-        for (layout, _), buffer in self.buffers.items():
-            frame.pack_into(layout, buffer)
-
-    def run(self, team: _Team, k: int) -> None:
-        engine = self.engine
-        if engine.world.active is not self._keep[2]:
-            raise RuntimeError("world.active was replaced: the native stage holds its address")
-        board, members, *_, active, commands = self._members[team.index]
-        bad = self._lib.dds_team_cycle(board, k, members, team.size, active, self._trace_stride, commands)
-        if bad >= 0:
-            j = team.start + bad
-            engine._actuator_fault(team.index, engine.robots[j][1], k, engine._command[j].tolist())
+def _world(scenario: Scenario, field: Field, platform: RobotPlatform, robots: list[Placement]) -> World:
+    """The world with every robot at its start pose (on the field if it joins at 0 s) and the ball."""
+    world = World(
+        field,
+        platform,
+        [r.pose for _, _, r in robots],
+        [t for t, _, _ in robots],
+        [team.name for team in scenario.teams],
+        scenario.cycle,
+    )
+    world.place_ball(scenario.ball.pos, scenario.ball.vel)
+    world.active[:] = [r.join <= 0.0 for _, _, r in robots]
+    return world
 
 
-def _native_input(ctrl: Any, frame_names: set[str]) -> tuple | None:
-    """(input layout, row width) when the native kernel can run `ctrl` (NativeController)."""
-    if not getattr(ctrl, "FAST", False) or not hasattr(ctrl, "native_member"):
+def _shots(scenario: Scenario, field: Field, world: World, robots: list[Placement]) -> ShotRunner | None:
+    """The scenario's shot suite, begun (its defenders: the robots of the team defending the goal)."""
+    if scenario.shots is None:
         return None
-    layout = tuple((str(name), int(offset), int(size)) for name, offset, size in ctrl.INPUT_LAYOUT)
-    if not all(name in frame_names for name, _, _ in layout):
-        return None  # a sensor the frame lacks keeps its value: the generic step does that
-    return layout, max((offset + size for _, offset, size in layout), default=0)
-
-
-def state_name(monitor: Any, index: int) -> str:
-    """The name of state `index` from a monitor description ({"states": [{"name": ...}, ...]}), if any."""
-    try:
-        entry = monitor["states"][index]
-        return str(entry["name"] if isinstance(entry, Mapping) else entry)
-    except (TypeError, KeyError, IndexError):
-        return f"[{index}]"
+    goal = next(g for g in field.goals if g.name == scenario.shots.goal)
+    defenders = [scenario.teams[t].name == goal.defended_by for t, _, _ in robots]
+    shots = ShotRunner(scenario.shots, goal, world, np.array(defenders))
+    shots.begin()
+    return shots

@@ -1,4 +1,4 @@
-"""Plain controllers that drive the simulator in tests (they follow sim.engine.Controller)."""
+"""Plain controllers that drive the simulator in tests (they follow sim.teams.Controller)."""
 
 import math
 

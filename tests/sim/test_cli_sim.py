@@ -151,7 +151,7 @@ def test_python_and_cpp_controllers_give_the_same_match_trace(tmp_path):
         assert result.fault is None
         traces[kind] = read_trace(result.trace_path)
         # Python controllers on the Python blackboard, C++ ones on the native kernel's.
-        assert [team.layouts is not None for team in engine._teams] == [kind == "cpp"] * 2
+        assert [team.layouts is not None for team in engine.teams] == [kind == "cpp"] * 2
     py, cpp = traces["python"], traces["cpp"]
     assert py["poses"].shape == (150, 8, 3)
     assert np.abs(np.diff(py["poses"][:, :, :2], axis=0)).sum() > 1.0  # the robots do move

@@ -7,7 +7,7 @@ import pytest
 
 from sim.controllers import controller_factory, expand_monitor, resolve_model
 from sim.document import ScenarioError
-from sim.engine import state_name
+from sim.fault import state_name
 from tests.sim.conftest import make_scenario, team
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -3,7 +3,8 @@ import math
 import numpy as np
 import pytest
 
-from sim.engine import Engine, state_name
+from sim.engine import Engine
+from sim.fault import state_name
 from sim.scenario import load_scenario, scenario_path
 from sim.trace import read_trace
 

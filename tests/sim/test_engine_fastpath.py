@@ -1,14 +1,14 @@
-"""The native team stage (sim.engine.NativeController, offered by the compiled C++ controllers):
-packed sensor rows, the native blackboard and the controllers' cycles in one kernel call per team;
-it gives byte for byte the trace of the generic step/public/trace path with the Python
-blackboard, and generic teams keep working beside it."""
+"""The native team stage (sim.native_stage, for teams of sim.teams.NativeController such as the
+compiled C++ controllers): packed sensor rows, the native blackboard and the controllers' cycles
+in one kernel call per team; it gives byte for byte the trace of the generic step/public/trace
+path with the Python blackboard, and generic teams keep working beside it."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from sim import engine as engine_module
+from sim import teams as teams_module
 from sim.blackboard import NativeBlackboard, TeamBlackboard
 from sim.controllers import controller_factory
 from sim.engine import Engine
@@ -35,10 +35,10 @@ def _engine(tmp_path, name, seconds=3.0, native=lambda team: True, monkeypatch=N
             made[id(ctrl)] = names[team.name]
             return ctrl
 
-        real = engine_module._native_input
+        real = teams_module.native_input
         monkeypatch.setattr(
-            engine_module,
-            "_native_input",
+            teams_module,
+            "native_input",
             lambda ctrl, frame: real(ctrl, frame) if native(made[id(ctrl)]) else None,
         )
         engine = Engine(scenario, field, tagged, trace_path=tmp_path / f"{name}.npz")
@@ -51,7 +51,7 @@ def test_the_native_stage_gives_the_generic_trace_byte_for_byte(tmp_path, monkey
     fast = _engine(tmp_path, "fast")
     slow = _engine(tmp_path, "slow", native=lambda team: False, monkeypatch=monkeypatch)
     assert all(isinstance(b, NativeBlackboard) for b in fast.blackboards)
-    assert all(isinstance(b, TeamBlackboard) for b in slow.blackboards) and slow._native is None
+    assert all(isinstance(b, TeamBlackboard) for b in slow.blackboards) and slow.native is None
     a, b = fast.run(), slow.run()
     assert a.fault is None and b.fault is None and a.metrics["score"] == b.metrics["score"]
     assert (tmp_path / "fast.npz").read_bytes() == (tmp_path / "slow.npz").read_bytes()
@@ -61,7 +61,7 @@ def test_native_and_generic_teams_mix_in_one_match(tmp_path, monkeypatch):
     """Yellow on the generic path (as a team of Python or scripted controllers would be)."""
     reference = _engine(tmp_path, "reference")
     mixed = _engine(tmp_path, "mixed", native=lambda team: team == 0, monkeypatch=monkeypatch)
-    assert [team.layouts is not None for team in mixed._teams] == [True, False]
+    assert [team.layouts is not None for team in mixed.teams] == [True, False]
     reference.run(), mixed.run()
     ta, tb = read_trace(tmp_path / "reference.npz"), read_trace(tmp_path / "mixed.npz")
     for key in ("poses", "ball", "states", "active", "score"):
@@ -75,7 +75,7 @@ def test_robots_joining_and_leaving_a_native_team_give_the_generic_trace(tmp_pat
 
     fast = _engine(tmp_path, "fast", changes=substitutes)
     slow = _engine(tmp_path, "slow", native=lambda team: False, monkeypatch=monkeypatch, changes=substitutes)
-    assert fast._native is not None and slow._native is None
+    assert fast.native is not None and slow.native is None
     fast.run(), slow.run()
     trace = read_trace(tmp_path / "fast.npz")
     assert not trace["active"][:, 7][:25].any() and trace["active"][:, 7][25:].all()
@@ -101,8 +101,8 @@ def test_packed_rows_hold_each_robots_readings(tmp_path):
     engine.step()
     frame = engine.frame
     for j, reading in enumerate(frame.robots(lists=True)):
-        layout, width = engine._teams[0 if j < 4 else 1].layouts[j % 4]
-        packed = engine._native.buffers[(layout, width)]
+        layout, width = engine.teams[0 if j < 4 else 1].layouts[j % 4]
+        packed = engine.native.buffers[(layout, width)]
         for name, offset, size in layout:
             value = reading[name]
             expected = [float(v) for v in value] if isinstance(value, list) else [float(value)]
@@ -124,14 +124,14 @@ def test_an_actuator_fault_on_the_native_stage_names_robot_cycle_and_actuator(tm
 
 def test_a_state_fault_on_the_native_stage_names_robot_cycle_and_state(tmp_path):
     engine = _engine(tmp_path, "t", seconds=1.0)
-    run = engine._native.run
+    run = engine.native.run
 
     def poisoned(team, k):  # a state that is not finite in the row the kernel wrote
         run(team, k)
         if k == 7 and team.index == 1:
             engine.writer.states[k, 5, 2] = np.inf
 
-    engine._native.run = poisoned
+    engine.native.run = poisoned
     result = engine.run()
     fault = result.fault
     assert fault is not None and (fault.team, fault.robot, fault.cycle) == ("yellow", 1, 7)

@@ -1,0 +1,94 @@
+"""The teams of compiled controllers on the native kernel: every robot's readings packed into a
+persistent buffer per input layout, and per team one `dds_team_cycle` call per cycle (blackboard,
+controller cycles, trace rows and commands written in place).
+"""
+
+import ctypes
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from sim import native
+from sim.fault import ControllerFault
+from sim.frame import SensorFrame
+from sim.teams import NativeController, Team
+
+# (team, robot in the team, cycle, its command row) -> the fault to raise
+ActuatorFault = Callable[[Team, int, int, list[float]], ControllerFault]
+
+
+@dataclass
+class NativeTeam:
+    """The arguments of one team's `dds_team_cycle`, their addresses taken once. `members` and
+    `names` are only kept alive here: the kernel reads them through those addresses."""
+
+    board: int  # the team's NativeBlackboard
+    members: int  # the TeamMember array
+    active: int  # the active flag of the team's first robot
+    commands: int  # the command row (u, w, kick) of the team's first robot
+    member_array: ctypes.Array
+    names: list[np.ndarray]  # per robot, the blackboard columns of its public values
+
+
+class NativeStage:
+    """Runs the kernel's teams (`teams`, each with `layouts`): `pack(frame)` once per cycle, then
+    `run(team, cycle)` per team. States, commands and the active flags stay where they are (their
+    addresses are taken once); `actuator_fault` names a command that is not finite."""
+
+    def __init__(
+        self,
+        teams: Sequence[Team],
+        controllers: Sequence[NativeController],
+        states: np.ndarray,
+        commands: np.ndarray,
+        active: np.ndarray,
+        actuator_fault: ActuatorFault,
+    ):
+        self._lib = native.library()
+        self._states, self._commands, self.active = states, commands, active
+        self._actuator_fault = actuator_fault
+        shapes = dict.fromkeys(f for team in teams for f in team.layouts)
+        self.buffers = {(layout, width): np.zeros((len(active), width)) for layout, width in shapes}
+        self._teams = {team.index: self._native_team(team, controllers) for team in teams}
+        self._trace_stride = states.strides[0]
+
+    def _native_team(self, team: Team, controllers: Sequence[NativeController]) -> NativeTeam:
+        states, commands, active = self._states, self._commands, self.active
+        members = (native.TeamMember * team.size)()
+        names = []
+        for m, j in enumerate(team.robots):
+            ctrl = controllers[j]
+            names.append(team.board.columns(ctrl.PUBLIC))
+            fields = ctrl.native_member()
+            fields["inputs"] = self._row_address(self.buffers[team.layouts[m]], j)
+            fields["trace"] = states.ctypes.data + j * states.strides[1]
+            fields["names"] = names[-1].ctypes.data
+            for name, value in fields.items():
+                setattr(members[m], name, value)
+        return NativeTeam(
+            board=team.board.address,
+            members=ctypes.addressof(members),
+            active=self._row_address(active, team.start),
+            commands=self._row_address(commands, team.start),
+            member_array=members,
+            names=names,
+        )
+
+    @staticmethod
+    def _row_address(array: np.ndarray, row: int) -> int:
+        return array.ctypes.data + row * array.strides[0]
+
+    def pack(self, frame: SensorFrame) -> None:
+        """Every robot's readings of this cycle into the buffer of each input layout."""
+        for (layout, _), buffer in self.buffers.items():
+            frame.pack_into(layout, buffer)
+
+    def run(self, team: Team, cycle: int) -> None:
+        """One cycle of `team` on the kernel; a command that is not finite raises its fault."""
+        t = self._teams[team.index]
+        bad = self._lib.dds_team_cycle(
+            t.board, cycle, t.members, team.size, t.active, self._trace_stride, t.commands
+        )
+        if bad >= 0:
+            raise self._actuator_fault(team, bad, cycle, self._commands[team.start + bad].tolist())
