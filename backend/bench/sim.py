@@ -57,7 +57,7 @@ def measure(controller: str, seconds: float = 20.0, scenario: str = "match-4v4")
         # CPU time of this process: what one core gives when the machine is shared.
         "cpu_s": cpu,
         "realtime_factor_cpu": cycles * engine.dt / cpu if cpu > 0 else None,
-        "native_teams": sum(team.layouts is not None for team in engine._teams),
+        "native_teams": sum(team.layouts is not None for team in engine.teams),
         **split,
         "target_realtime_factor": TARGETS[controller],
     }
@@ -72,9 +72,9 @@ def _split(engine: Engine) -> dict:
     _time_method(engine.world, "step", clocks["world"])
     _time_method(engine.referee, "observe", clocks["world"])
     _time_method(engine, "_run_team", clocks["controllers"])
-    if engine._native is not None:
-        _time_method(engine._native, "run", clocks["controllers"])
-        _time_method(engine._native, "pack", clocks["readings"])
+    if engine.native is not None:
+        _time_method(engine.native, "run", clocks["controllers"])
+        _time_method(engine.native, "pack", clocks["readings"])
     _time_method(engine.sensors, "read", clocks["sensors"])
     robots = SensorFrame.robots  # (frames are made per cycle: timed on the class, for this run)
     _time_method(SensorFrame, "robots", clocks["readings"])
