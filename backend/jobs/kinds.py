@@ -2,7 +2,8 @@
 
 They call the compiler and the simulator and nothing of the service: no database, no app state,
 so that a Dask worker on another machine runs them as they are. What they make comes back as a
-`JobOutcome` (a JSON result and files); the service stores it.
+`JobOutcome` (a JSON result and files); the service stores it. Each kind imports the compiler or
+the simulator when it runs, so that the service, which imports this module, starts without them.
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
-from backend.jobs.spec import NOT_AVAILABLE, JobFailed, JobFile, JobOutcome, JobSpec, Progress
+from backend.jobs.spec import JobFailed, JobFile, JobOutcome, JobSpec, Progress
 
 
 def run_job(spec: JobSpec, progress: Progress) -> JobOutcome:
@@ -25,10 +26,6 @@ def run_job(spec: JobSpec, progress: Progress) -> JobOutcome:
     outcome = run(spec, progress)
     progress(1.0, f"{spec.kind} done")
     return outcome
-
-
-def unavailable(what: str) -> JobFailed:
-    return JobFailed(f"{NOT_AVAILABLE}: {what}")
 
 
 def _json_file(name: str, value: Any) -> JobFile:
@@ -76,12 +73,10 @@ def check(spec: JobSpec, progress: Progress) -> JobOutcome:
 
 def generate(spec: JobSpec, progress: Progress) -> JobOutcome:
     """Code generation for the requested targets; every generated file becomes an artifact."""
+    from codegen.project import generate as generate_project
+
     targets = list(spec.params.get("targets") or ["all"])
     result = _checked(spec.document, spec.revision_hash, progress)
-    try:
-        from codegen.project import generate as generate_project
-    except ImportError as exc:
-        raise unavailable(f"code generation (codegen.project.generate: {exc})") from None
     progress(0.3, f"generating {', '.join(targets)}")
     with tempfile.TemporaryDirectory(prefix="dd-generate-") as out:
         generate_project(result.program, targets, Path(out))
@@ -93,11 +88,9 @@ def generate(spec: JobSpec, progress: Progress) -> JobOutcome:
 def build(spec: JobSpec, progress: Progress) -> JobOutcome:
     """Compile the C++ robot program and the model's shared library (codegen.compile, g++ with
     a time limit); the binaries become artifacts, the compiler's refusal the failure reason."""
+    from codegen.compile import CompileError, build_library, build_program
+
     result = _checked(spec.document, spec.revision_hash, progress)
-    try:
-        from codegen.compile import CompileError, build_library, build_program
-    except ImportError as exc:
-        raise unavailable(f"the C++ build (codegen.compile: {exc})") from None
     files, seconds = [], {}
     try:
         for fraction, label, build_one in (

@@ -2,8 +2,8 @@
 optionally streamed live to the service's monitoring hub while it runs.
 
 The engine takes a controller factory; making controllers out of a model document is the
-simulator's and the code generator's business (generated Python module, compiled C++). Until that
-loader exists in this build the job fails with NOT_AVAILABLE and names what is missing.
+simulator's and the code generator's business (sim.controllers: generated Python module, compiled
+C++). A controller target that cannot be built here fails the job with NOT_AVAILABLE.
 """
 
 from __future__ import annotations
@@ -18,6 +18,11 @@ from typing import Any
 from websockets.exceptions import WebSocketException
 
 from backend.jobs.spec import NOT_AVAILABLE, JobFailed, JobFile, JobOutcome, JobSpec, Progress
+from sim.benchmark import Summary
+from sim.controllers import controller_factory
+from sim.document import ScenarioError
+from sim.engine import Engine
+from sim.scenario import load_scenario, scenario_path
 
 # Frames per monitoring message while a job runs faster than real time.
 STREAM_BATCH = 5
@@ -26,13 +31,6 @@ STREAM_BATCH = 5
 def _engine(spec: JobSpec, document: dict[str, Any], revision_hash: str, seed: int | None, folder: Path):
     """The engine of the shipped scenario `params.scenario` with the job's model on team
     `params.team` (default the first team), written to `folder` so the simulator loads it as a file."""
-    try:
-        from sim.controllers import controller_factory
-        from sim.document import ScenarioError
-        from sim.engine import Engine
-        from sim.scenario import load_scenario, scenario_path
-    except ImportError as exc:
-        raise JobFailed(f"{NOT_AVAILABLE}: the simulator ({exc})") from None
     overrides: dict[str, Any] = {}
     if spec.params.get("seconds") is not None:
         overrides["seconds"] = spec.params["seconds"]
@@ -170,8 +168,6 @@ def _metrics(runs: list[dict]) -> dict[str, Callable[[dict], float | None]]:
 
 def _summary(values) -> dict | None:
     """Mean, spread and 95 % interval over the seeds (sim.benchmark.Summary), or None with no value."""
-    from sim.benchmark import Summary
-
     kept = tuple(float(v) for v in values if v is not None)
     return Summary(kept).to_json() if kept else None
 
