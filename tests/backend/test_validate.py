@@ -5,6 +5,8 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+import threading
+from concurrent.futures import ThreadPoolExecutor
 
 import pytest
 import yaml
@@ -65,16 +67,36 @@ def test_a_checker_crash_is_a_diagnostic_not_a_500(admin, monkeypatch):
     assert saved.status_code == 201 and saved.json()["revision"]["ok"] is False
 
 
-def test_concurrent_checks_answer_as_sequential_ones(admin):
-    from concurrent.futures import ThreadPoolExecutor
-
+def test_concurrent_checks_answer_as_sequential_ones(admin, monkeypatch):
+    """A Checker keeps caches and its last run, so it serves one check at a time (backend/checking.py
+    lends one per check). Every check here waits for a second one to start, so that checks overlap
+    on every round; one Checker in two checks at once fails the test, whatever the answers say."""
     documents = [yaml.safe_load(p.read_text()) for p in EXAMPLES]
     documents.append({"dd": 1, "name": "broken", "processors": [{"name": "p", "kind": "sensor_filter"}]})
     expected = [admin.post("/api/validate", json={"document": d}).json() for d in documents]
-    jobs = [i % len(documents) for i in range(48)]
+
+    real = codegen.check.Checker.check
+    partner = threading.Barrier(2, timeout=30)  # pairs of checks run at once
+    lock, busy, shared = threading.Lock(), set(), []
+
+    def overlapping(self, document, **kwargs):
+        with lock:
+            if id(self) in busy:
+                shared.append(id(self))
+            busy.add(id(self))
+        try:
+            partner.wait()
+            return real(self, document, **kwargs)
+        finally:
+            with lock:
+                busy.discard(id(self))
+
+    monkeypatch.setattr(codegen.check.Checker, "check", overlapping)
+    jobs = [i % len(documents) for i in range(48)]  # an even number: every check finds its partner
     with ThreadPoolExecutor(8) as pool:
         answers = list(
             pool.map(lambda i: admin.post("/api/validate", json={"document": documents[i]}).json(), jobs)
         )
+    assert shared == [], "a Checker served two checks at once"
     for i, answer in zip(jobs, answers, strict=True):
         assert answer == expected[i]
