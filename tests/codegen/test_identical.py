@@ -114,12 +114,12 @@ def test_int_helpers_follow_c():
 @settings(
     max_examples=5,
     deadline=None,
-    derandomize=True,
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
 )
 @given(st.lists(models(), min_size=5, max_size=5))
 def test_random_models_identical(docs):
-    """25 random models in all, 5 per example so that their C++ compiles run in parallel."""
+    """25 random models a run, 5 per example so that their C++ compiles run in parallel; new ones
+    each run (the same ones where CI is set: tests/conftest.py)."""
     programs = []
     for doc in docs:
         result = check_document(yaml.safe_load(yaml.safe_dump(doc)))  # through the document text
