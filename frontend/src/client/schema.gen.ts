@@ -865,6 +865,30 @@ export interface components {
             /** Time */
             time: number;
         };
+        /** FunctionDecl */
+        FunctionDecl: {
+            /**
+             * Cpp
+             * @description the implementation's qualified name in the C++ wrapper header
+             */
+            cpp: string;
+            /**
+             * Doc
+             * @default null
+             */
+            doc?: string | null;
+            /** Name */
+            name: string;
+            /** Params */
+            params: string[];
+            /**
+             * Python
+             * @description the implementation's name in the Python wrapper module
+             */
+            python: string;
+            /** Returns */
+            returns: string;
+        };
         /** GenerateParams */
         GenerateParams: {
             /**
@@ -1172,6 +1196,69 @@ export interface components {
              */
             visibility: "private" | "users";
         };
+        /** ModelDocument */
+        ModelDocument: {
+            /**
+             * Cycle
+             * @description seconds; the fixed main-loop period
+             * @default 0.02
+             */
+            cycle?: number;
+            /**
+             * Dd
+             * @description format version
+             * @constant
+             */
+            dd: 1;
+            /**
+             * Doc
+             * @default null
+             */
+            doc?: string | null;
+            /**
+             * Layout
+             * @description editor positions, optional
+             * @default {}
+             */
+            layout?: {
+                [key: string]: [
+                    number,
+                    number
+                ];
+            };
+            /** Name */
+            name: string;
+            /**
+             * Parameters
+             * @default {}
+             */
+            parameters?: {
+                [key: string]: boolean | number;
+            };
+            /**
+             * Platform
+             * @description a platform name (platforms/NAME.yaml) or an inline mapping
+             */
+            platform: string | {
+                [key: string]: unknown;
+            };
+            /**
+             * Processors
+             * @default []
+             */
+            processors?: components["schemas"]["ProcessorDecl"][];
+            /**
+             * States
+             * @default []
+             */
+            states?: components["schemas"]["StateDecl"][];
+            /**
+             * Team Size
+             * @description robots per team: the capacity of mates vectors
+             * @default 4
+             */
+            team_size?: number;
+        };
         /**
          * ModelPublic
          * @description One entry of `GET /api/models`: `head` is the head revision of the default branch.
@@ -1252,6 +1339,56 @@ export interface components {
             /** New */
             new: string;
         };
+        /** Platform */
+        Platform: {
+            /**
+             * Actuators
+             * @default []
+             */
+            actuators?: components["schemas"]["SignalDecl"][];
+            /**
+             * Body
+             * @default {}
+             */
+            body?: {
+                [key: string]: number;
+            };
+            /**
+             * Dd Platform
+             * @constant
+             */
+            dd_platform: 1;
+            /**
+             * Doc
+             * @default null
+             */
+            doc?: string | null;
+            /**
+             * Functions
+             * @default []
+             */
+            functions?: components["schemas"]["FunctionDecl"][];
+            /**
+             * Implementations
+             * @default {}
+             */
+            implementations?: {
+                [key: string]: string;
+            };
+            /** Name */
+            name: string;
+            /**
+             * Sensors
+             * @default []
+             */
+            sensors?: components["schemas"]["SignalDecl"][];
+            /**
+             * Source
+             * @description the file it was read from
+             * @default null
+             */
+            source?: string | null;
+        };
         /** PlatformPublic */
         PlatformPublic: {
             /** Content Hash */
@@ -1291,6 +1428,49 @@ export interface components {
             /** Name */
             name: string;
         };
+        /** ProcessorDecl */
+        ProcessorDecl: {
+            /**
+             * Behavior
+             * @description elementary kinds: the behavior they belong to
+             * @default null
+             */
+            behavior?: string | null;
+            /**
+             * Code
+             * @default
+             */
+            code?: string;
+            /**
+             * Doc
+             * @default null
+             */
+            doc?: string | null;
+            kind: components["schemas"]["ProcessorKind"];
+            /**
+             * Level
+             * @description higher_activation: level >= 1
+             * @default null
+             */
+            level?: number | null;
+            /** Name */
+            name: string;
+            /**
+             * Reads
+             * @default []
+             */
+            reads?: string[];
+            /**
+             * Writes
+             * @default []
+             */
+            writes?: string[];
+        };
+        /**
+         * ProcessorKind
+         * @enum {string}
+         */
+        ProcessorKind: "sensor_filter" | "higher_activation" | "elementary_activation" | "elementary_target";
         /** ProcessorsDiff */
         ProcessorsDiff: {
             /** Added */
@@ -1569,6 +1749,45 @@ export interface components {
             /** Processor */
             processor: string;
         };
+        /**
+         * SignalDecl
+         * @description A sensor or an actuator.
+         */
+        SignalDecl: {
+            /**
+             * Doc
+             * @default null
+             */
+            doc?: string | null;
+            /** Name */
+            name: string;
+            /**
+             * Range
+             * @default null
+             */
+            range?: [
+                number,
+                number
+            ] | null;
+            /**
+             * Sim
+             * @description simulator parameters (mounts, noise, ...)
+             * @default null
+             */
+            sim?: {
+                [key: string]: unknown;
+            } | null;
+            /**
+             * Type
+             * @default float
+             */
+            type?: string;
+            /**
+             * Unit
+             * @default null
+             */
+            unit?: string | null;
+        };
         /** SimulateParams */
         SimulateParams: {
             /** @default python */
@@ -1606,6 +1825,56 @@ export interface components {
              * @default 0
              */
             team?: number;
+        };
+        /** StateDecl */
+        StateDecl: {
+            /**
+             * Actuator
+             * @description for a target: the actuator it contributes to
+             * @default null
+             */
+            actuator?: string | null;
+            /**
+             * Class
+             * @enum {string}
+             */
+            class: "sensor_var" | "activation" | "target";
+            /**
+             * Doc
+             * @default null
+             */
+            doc?: string | null;
+            /**
+             * Init
+             * @default null
+             */
+            init?: boolean | number | unknown[] | null;
+            /** Name */
+            name: string;
+            /**
+             * Public
+             * @description shared with team mates over the blackboard
+             * @default false
+             */
+            public?: boolean;
+            /**
+             * Range
+             * @default null
+             */
+            range?: [
+                number,
+                number
+            ] | null;
+            /**
+             * Type
+             * @default float
+             */
+            type?: string;
+            /**
+             * Unit
+             * @default null
+             */
+            unit?: string | null;
         };
         /** StatesDiff */
         StatesDiff: {
@@ -1730,6 +1999,7 @@ export type SchemaDiff = components['schemas']['Diff'];
 export type SchemaDraftMessage = components['schemas']['DraftMessage'];
 export type SchemaFieldChange = components['schemas']['FieldChange'];
 export type SchemaFrame = components['schemas']['Frame'];
+export type SchemaFunctionDecl = components['schemas']['FunctionDecl'];
 export type SchemaGenerateParams = components['schemas']['GenerateParams'];
 export type SchemaHttpValidationError = components['schemas']['HTTPValidationError'];
 export type SchemaIngestBatch = components['schemas']['IngestBatch'];
@@ -1752,15 +2022,19 @@ export type SchemaMemberSet = components['schemas']['MemberSet'];
 export type SchemaMessage = components['schemas']['Message'];
 export type SchemaModelCreate = components['schemas']['ModelCreate'];
 export type SchemaModelDetail = components['schemas']['ModelDetail'];
+export type SchemaModelDocument = components['schemas']['ModelDocument'];
 export type SchemaModelPublic = components['schemas']['ModelPublic'];
 export type SchemaModelUpdate = components['schemas']['ModelUpdate'];
 export type SchemaMonitorEntry = components['schemas']['MonitorEntry'];
 export type SchemaMonitorTable = components['schemas']['MonitorTable'];
 export type SchemaParametersDiff = components['schemas']['ParametersDiff'];
 export type SchemaPasswordChange = components['schemas']['PasswordChange'];
+export type SchemaPlatform = components['schemas']['Platform'];
 export type SchemaPlatformPublic = components['schemas']['PlatformPublic'];
 export type SchemaPlatformSummary = components['schemas']['PlatformSummary'];
 export type SchemaProcessorChange = components['schemas']['ProcessorChange'];
+export type SchemaProcessorDecl = components['schemas']['ProcessorDecl'];
+export type SchemaProcessorKind = components['schemas']['ProcessorKind'];
 export type SchemaProcessorsDiff = components['schemas']['ProcessorsDiff'];
 export type SchemaReviewPublic = components['schemas']['ReviewPublic'];
 export type SchemaReviewSet = components['schemas']['ReviewSet'];
@@ -1776,7 +2050,9 @@ export type SchemaRunFrames = components['schemas']['RunFrames'];
 export type SchemaRunMessage = components['schemas']['RunMessage'];
 export type SchemaRunPublic = components['schemas']['RunPublic'];
 export type SchemaScheduleEntry = components['schemas']['ScheduleEntry'];
+export type SchemaSignalDecl = components['schemas']['SignalDecl'];
 export type SchemaSimulateParams = components['schemas']['SimulateParams'];
+export type SchemaStateDecl = components['schemas']['StateDecl'];
 export type SchemaStatesDiff = components['schemas']['StatesDiff'];
 export type SchemaTarget = components['schemas']['Target'];
 export type SchemaTokenCreate = components['schemas']['TokenCreate'];
@@ -3422,6 +3698,7 @@ export const modelCreateVisibilityValues: ReadonlyArray<FlattenedDeepRequired<co
 export const modelDetailRoleAnyOf0Values: ReadonlyArray<FlattenedDeepRequired<components>["schemas"]["ModelDetail"]["role"]> = ["owner", "editor", "reviewer", "viewer"];
 export const modelDetailVisibilityValues: ReadonlyArray<FlattenedDeepRequired<components>["schemas"]["ModelDetail"]["visibility"]> = ["private", "users"];
 export const modelUpdateVisibilityAnyOf0Values: ReadonlyArray<FlattenedDeepRequired<components>["schemas"]["ModelUpdate"]["visibility"]> = ["private", "users"];
+export const processorKindValues: ReadonlyArray<FlattenedDeepRequired<components>["schemas"]["ProcessorKind"]> = ["sensor_filter", "higher_activation", "elementary_activation", "elementary_target"];
 export const reviewPublicStateValues: ReadonlyArray<FlattenedDeepRequired<components>["schemas"]["ReviewPublic"]["state"]> = ["open", "approved", "changes_requested"];
 export const reviewSetStateValues: ReadonlyArray<FlattenedDeepRequired<components>["schemas"]["ReviewSet"]["state"]> = ["open", "approved", "changes_requested"];
 export const reviewStatusStateValues: ReadonlyArray<FlattenedDeepRequired<components>["schemas"]["ReviewStatus"]["state"]> = ["open", "approved", "changes_requested"];
@@ -3430,4 +3707,5 @@ export const revisionSummaryReview_stateValues: ReadonlyArray<FlattenedDeepRequi
 export const runDescribeTypeValues: ReadonlyArray<FlattenedDeepRequired<components>["schemas"]["RunDescribe"]["type"]> = ["describe"];
 export const runEndTypeValues: ReadonlyArray<FlattenedDeepRequired<components>["schemas"]["RunEnd"]["type"]> = ["end"];
 export const runFramesTypeValues: ReadonlyArray<FlattenedDeepRequired<components>["schemas"]["RunFrames"]["type"]> = ["frames"];
+export const stateDeclClassValues: ReadonlyArray<FlattenedDeepRequired<components>["schemas"]["StateDecl"]["class"]> = ["sensor_var", "activation", "target"];
 export const targetValues: ReadonlyArray<FlattenedDeepRequired<components>["schemas"]["Target"]> = ["python", "cpp", "protocol", "docs", "monitor", "all"];

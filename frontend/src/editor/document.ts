@@ -1,7 +1,7 @@
-// The parts of a model document (and of a platform document) that the editor reads. The service
-// declares both only as JSON objects (`{[key: string]: unknown}` in the OpenAPI schema: codegen
-// checks them, and the editor must open a broken one too), so their parts are read here through
-// small guards instead of being trusted to have a shape.
+// The parts of a model document (and of a platform document) that the editor reads. The API
+// carries both as JSON objects (`{[key: string]: unknown}`: a document with errors is stored and
+// opened too); what a well-formed one holds is `Schemas["ModelDocument"]` and `Schemas["Platform"]`.
+// Their parts are read here through small guards instead of being trusted to have that shape.
 import type { Schemas } from "../api";
 
 /** A model document as the service sends and takes it (codegen/document.py's format). */

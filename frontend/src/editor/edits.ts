@@ -12,14 +12,16 @@ import {
   type Mapping,
   type ModelDocument,
 } from "./document";
+import type { Schemas } from "../api";
+import { processorKindValues, stateDeclClassValues } from "../client/schema.gen";
 import type { Scalar } from "./json";
 
-// codegen/document.py's processor kinds and state classes (the service does not publish them in
-// its schema, as it does job kinds: they are the model format's, not the API's).
-export const PROCESSOR_KINDS = ["sensor_filter", "higher_activation", "elementary_activation", "elementary_target"] as const;
-export const STATE_CLASSES = ["sensor_var", "activation", "target"] as const;
-export type ProcessorKind = (typeof PROCESSOR_KINDS)[number];
-export type StateClass = (typeof STATE_CLASSES)[number];
+// The model format's processor kinds and the classes a model may declare (codegen/document.py),
+// from the service's schema of a well-formed document.
+export const PROCESSOR_KINDS = processorKindValues;
+export const STATE_CLASSES = stateDeclClassValues;
+export type ProcessorKind = Schemas["ProcessorKind"];
+export type StateClass = Schemas["StateDecl"]["class"];
 
 /** An editor position of a node, `[x, y]` as the document's `layout` holds it. */
 export type Point = [number, number];
