@@ -1,9 +1,10 @@
 """The service: `create_app(settings)` builds the FastAPI application.
 
 Routers live in backend/api/routes/, one module per concept, each exposing `router`; ROUTERS lists
-them. To extend the app (jobs, websockets), add a module there and its name to ROUTERS, or call
-`app.include_router(...)` on the result of create_app. The database is `app.state.db` (a
-backend.core.db.Database); routes get a session through the `SessionDep` alias (backend/api/deps.py).
+them. To extend the app, add a module there and its name to ROUTERS, or call `app.include_router(...)`
+on the result of create_app. The app's parts (database, run hub, job service, TCP ingest) are built
+and stopped by backend/services.py; routes reach them through backend/api/deps.py (`SessionDep`,
+`HubDep`, `JobsDep`, ...).
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ from fastapi import FastAPI
 from fastapi.responses import RedirectResponse
 from fastapi.staticfiles import StaticFiles
 
-from backend import openapi
+from backend import openapi, services
 from backend.api import errors
 from backend.api.body_limit import BodyLimitMiddleware
 from backend.core.config import Settings
@@ -57,9 +58,10 @@ def create_app(settings: Settings | None = None, *, database: Database | None = 
     db = database or Database(settings)
 
     @asynccontextmanager
-    async def lifespan(_app: FastAPI):
-        yield
-        if database is None:
+    async def lifespan(app: FastAPI):
+        async with services.running(app):
+            yield
+        if database is None:  # a database passed in belongs to the caller
             db.dispose()
 
     app = FastAPI(
@@ -77,8 +79,7 @@ def create_app(settings: Settings | None = None, *, database: Database | None = 
             {"name": "validate", "description": "The checker on unsaved documents."},
         ],
     )
-    app.state.settings = settings
-    app.state.db = db
+    services.install(app, settings, db)
     errors.install(app)
     app.add_middleware(BodyLimitMiddleware, max_bytes=settings.limits.max_body_bytes)
     for name in ROUTERS:

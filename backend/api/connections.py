@@ -1,7 +1,7 @@
 """Websocket connections: who is connecting, and refusing them with a reason.
 
-Authentication is the REST API's (backend/api/deps.py): the session cookie or
-`Authorization: Bearer TOKEN`. A refused connection is accepted and then closed with code
+Authentication and the access rules are the REST API's (backend/api/deps.py): the session cookie
+or `Authorization: Bearer TOKEN`, and the same answers, as Refused. A refused connection is accepted and then closed with code
 4000 + the HTTP status (4401, 4403, 4404, 4409) and the reason, so that a client can tell why
 (a refusal before the handshake would reach it as a bare HTTP 403).
 """
@@ -11,16 +11,15 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import json
-from collections.abc import Awaitable, Callable
+from collections.abc import Awaitable, Callable, Iterator
 from typing import Any
 
 from fastapi import HTTPException, WebSocket, WebSocketDisconnect
 from fastapi.security import HTTPAuthorizationCredentials
 
-from backend.api.deps import get_optional_user
-from backend.api.permissions import authorize
-from backend.core.db import Database
-from backend.models import Model, User
+from backend.api import deps
+from backend.api.permissions import Capability
+from backend.models import Job, Model, User
 
 
 class Refused(Exception):
@@ -29,36 +28,48 @@ class Refused(Exception):
         self.code, self.reason = 4000 + status, reason[:120]  # a close reason is at most 123 bytes
 
 
+@contextlib.contextmanager
+def refusing() -> Iterator[None]:
+    """The REST API's answer (an HTTPException) raised inside, as a Refused connection."""
+    try:
+        yield
+    except HTTPException as exc:
+        raise Refused(exc.status_code, str(exc.detail)) from None
+
+
 def user_of(websocket: WebSocket, session) -> User | None:
     header = websocket.headers.get("authorization", "")
     scheme, _, credentials = header.partition(" ")
     bearer = None
     if scheme.lower() == "bearer" and credentials:
         bearer = HTTPAuthorizationCredentials(scheme="Bearer", credentials=credentials.strip())
-    try:
-        return get_optional_user(websocket, session, bearer, None)  # type: ignore[arg-type]
-    except HTTPException as exc:
-        raise Refused(exc.status_code, str(exc.detail)) from None
+    with refusing():
+        return deps.get_optional_user(websocket, session, bearer, None)
 
 
 def reader_of(websocket: WebSocket, session) -> User | None:
+    """The user, or None where the settings let anyone read; else Refused (4401)."""
     user = user_of(websocket, session)
-    if user is None and not websocket.app.state.settings.allow_anonymous_read:
-        raise Refused(401, "sign in (POST /api/auth/login) or send an API token")
-    return user
+    with refusing():
+        return deps.get_reader(user, deps.get_settings(websocket))
 
 
-def authorize_model(session, user: User | None, model_id: int, capability: str, anonymous: bool) -> Model:
-    try:
-        model, _role = authorize(session, user, model_id, capability, anonymous_read=anonymous)  # type: ignore[arg-type]
-    except HTTPException as exc:
-        raise Refused(exc.status_code, str(exc.detail)) from None
+def authorize_model(
+    websocket: WebSocket, session, user: User | None, model_id: int, capability: Capability
+) -> Model:
+    with refusing():
+        model, _role = deps.authorize_for(websocket, session, user, model_id, capability)
     return model
+
+
+def readable_job(websocket: WebSocket, session, user: User | None, job_id: int) -> Job:
+    with refusing():
+        return deps.readable_job(websocket, session, user, job_id)
 
 
 async def in_db(websocket: WebSocket, work: Callable[[Any], Any]) -> Any:
     """Run `work(session)` in a worker thread (the ORM is synchronous)."""
-    db: Database = websocket.app.state.db
+    db = deps.get_db(websocket)
 
     def run():
         with db.session() as session:

@@ -1,10 +1,18 @@
-"""FastAPI dependencies and their aliases, so route signatures stay short.
+"""FastAPI dependencies and their aliases, so route signatures stay short; the only way a route
+module reaches the app's parts (backend/services.py builds them).
 
+- `SettingsDep`, `HubDep`, `JobsDep`, `ThrottleDep`: the app's Settings, run hub, job service and
+  sign-in throttle.
 - `SessionDep`: a database session for this request (a writer for POST/PUT/PATCH/DELETE).
-- `SettingsDep`: the app's Settings.
 - `CurrentUser`: the signed-in user (session cookie or `Authorization: Bearer` token), else 401.
 - `Reader`: the signed-in user, or None when anonymous reading is allowed, else 401.
 - `AdminUser`: a signed-in administrator, else 403.
+- `ReadableModel`, `CommentableModel`, `ReviewableModel`, `WritableModel`, `ManagedModel`: the
+  model of the path's `model_id` if the caller may do that to it (`ModelAccess`), else 401/403/404.
+- `ReadableJob`: the job of the path's `job_id` if the caller may read its model, else 404.
+
+`authorize_for` is the model rule under the app's settings, for the routes and websockets that
+check a model which is not the path's.
 """
 
 from __future__ import annotations
@@ -17,11 +25,17 @@ from fastapi import Depends, HTTPException, Request, status
 from fastapi.security import APIKeyCookie, HTTPAuthorizationCredentials, HTTPBearer
 from sqlalchemy import select
 from sqlalchemy.orm import Session
+from starlette.requests import HTTPConnection
 
+from backend import services
+from backend.api.permissions import Capability, authorize
 from backend.core.config import Settings
 from backend.core.db import Database
 from backend.core.security import token_hash
-from backend.models import ApiToken, LoginSession, User
+from backend.core.throttle import LoginThrottle
+from backend.jobs.service import JobService
+from backend.models import ApiToken, Job, LoginSession, Model, User
+from backend.monitoring.hub import RunHub
 
 READ_METHODS = {"GET", "HEAD", "OPTIONS"}
 
@@ -30,21 +44,38 @@ bearer_scheme = HTTPBearer(auto_error=False, description="A personal API token (
 cookie_scheme = APIKeyCookie(name="dd_session", auto_error=False, description="Set by POST /api/auth/login.")
 
 
-def get_settings(request: Request) -> Settings:
-    return request.app.state.settings
+# The app's parts take an HTTPConnection, so that the websocket routes use them too.
 
 
-def get_db(request: Request) -> Database:
-    return request.app.state.db
+def get_settings(connection: HTTPConnection) -> Settings:
+    return connection.app.state.settings
+
+
+def get_db(connection: HTTPConnection) -> Database:
+    return connection.app.state.db
+
+
+def get_hub(connection: HTTPConnection) -> RunHub:
+    return connection.app.state.hub
+
+
+def get_jobs(connection: HTTPConnection) -> JobService:
+    return services.job_service(connection.app)
+
+
+def get_throttle(connection: HTTPConnection) -> LoginThrottle:
+    return connection.app.state.login_throttle
 
 
 def get_session(request: Request) -> Iterator[Session]:
-    db: Database = request.app.state.db
-    with db.session(write=request.method not in READ_METHODS) as session:
+    with get_db(request).session(write=request.method not in READ_METHODS) as session:
         yield session
 
 
 SettingsDep = Annotated[Settings, Depends(get_settings)]
+HubDep = Annotated[RunHub, Depends(get_hub)]
+JobsDep = Annotated[JobService, Depends(get_jobs)]
+ThrottleDep = Annotated[LoginThrottle, Depends(get_throttle)]
 SessionDep = Annotated[Session, Depends(get_session)]
 
 
@@ -53,7 +84,7 @@ def _unauthorized(detail: str) -> HTTPException:
 
 
 def get_optional_user(
-    request: Request,
+    request: HTTPConnection,
     session: SessionDep,
     bearer: Annotated[HTTPAuthorizationCredentials | None, Depends(bearer_scheme)],
     _cookie: Annotated[str | None, Depends(cookie_scheme)],  # declared for the OpenAPI security scheme
@@ -69,14 +100,14 @@ def get_optional_user(
 
 
 def _authenticate(
-    request: Request, session: Session, bearer: HTTPAuthorizationCredentials | None
+    request: HTTPConnection, session: Session, bearer: HTTPAuthorizationCredentials | None
 ) -> User | None:
     if bearer is not None:
         token = session.scalar(select(ApiToken).where(ApiToken.token_hash == token_hash(bearer.credentials)))
         if token is None:
             raise _unauthorized("invalid API token")
         return token.user
-    settings: Settings = request.app.state.settings
+    settings = get_settings(request)
     value = request.cookies.get(settings.session_cookie)
     if value:
         login = session.scalar(select(LoginSession).where(LoginSession.token_hash == token_hash(value)))
@@ -116,3 +147,64 @@ def get_admin(user: CurrentUser) -> User:
 
 
 AdminUser = Annotated[User, Depends(get_admin)]
+
+
+# --- access to a model and its jobs -------------------------------------------------------------
+
+
+def authorize_for(
+    connection: HTTPConnection, session: Session, user: User | None, model_id: int, capability: Capability
+) -> tuple[Model, str | None]:
+    """permissions.authorize under the app's anonymous-read setting: the model and the user's role
+    on it, else 404, 403 or 401."""
+    anonymous_read = get_settings(connection).allow_anonymous_read
+    return authorize(session, user, model_id, capability, anonymous_read=anonymous_read)
+
+
+class ModelAccess:
+    """Dependency: the model of the path's `model_id`, if the caller has `capability` on it.
+
+    `model: Annotated[Model, Depends(ModelAccess("write"))]` answers as the route's own
+    `authorize(...)` call did: 401 without a user (reading may be anonymous where the settings
+    allow it), then 404 for a model the caller may not read, then 403 for a missing role."""
+
+    def __init__(self, capability: Capability):
+        self.capability = capability
+
+    def __call__(self, model_id: int, request: Request, session: SessionDep, user: OptionalUser) -> Model:
+        # The same 401s, in the same order, as the Reader and CurrentUser the routes declare.
+        if self.capability == "read":
+            get_reader(user, get_settings(request))
+        else:
+            get_current_user(user)
+        model, _role = authorize_for(request, session, user, model_id, self.capability)
+        # End the lookup's transaction (get_optional_user says why): a writer's route may parse an
+        # upload or run the checker before it writes.
+        session.commit()
+        return model
+
+
+ReadableModel = Annotated[Model, Depends(ModelAccess("read"))]
+CommentableModel = Annotated[Model, Depends(ModelAccess("comment"))]
+ReviewableModel = Annotated[Model, Depends(ModelAccess("review"))]
+WritableModel = Annotated[Model, Depends(ModelAccess("write"))]
+ManagedModel = Annotated[Model, Depends(ModelAccess("manage"))]
+
+
+def readable_job(connection: HTTPConnection, session: Session, user: User | None, job_id: int) -> Job:
+    """Job `job_id` if the user may read its model; else 404 (which also hides the model)."""
+    job = session.get(Job, job_id)
+    if job is None or job.model_id is None:
+        raise HTTPException(status.HTTP_404_NOT_FOUND, f"no job {job_id}")
+    try:
+        authorize_for(connection, session, user, job.model_id, "read")
+    except HTTPException as exc:
+        raise HTTPException(status.HTTP_404_NOT_FOUND, f"no job {job_id}") from exc
+    return job
+
+
+def get_readable_job(job_id: int, request: Request, session: SessionDep, user: Reader) -> Job:
+    return readable_job(request, session, user, job_id)
+
+
+ReadableJob = Annotated[Job, Depends(get_readable_job)]

@@ -42,7 +42,9 @@ def _serve(data_dir: str, port: int) -> None:
     from backend.monitoring.transport import MonitoringProtocol
 
     app = create_app(Settings(data_dir=Path(data_dir)))
-    profile = os.environ.get("DD_BENCH_PROFILE")  # a file: the service's cProfile, written on SIGUSR1
+    # A file the service's cProfile is written to on SIGUSR1 (DD_BENCH_PROFILE); the served
+    # settings are the defaults on a fresh folder, whatever the environment says otherwise.
+    profile = Settings.from_env().bench_profile
     if profile:
         import cProfile
         import signal
@@ -92,8 +94,10 @@ class Service:
         return f"ws://127.0.0.1:{self.port}"
 
     def __exit__(self, *_exc) -> None:
+        from backend.core.config import Settings
+
         self.http.close()
-        if os.environ.get("DD_BENCH_PROFILE"):
+        if Settings.from_env().bench_profile:
             import signal
 
             self.process.send_signal(signal.SIGUSR1)

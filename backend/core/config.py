@@ -1,9 +1,9 @@
 """Service settings: one immutable object built from the environment (or by tests, directly).
 
-`Settings.from_env()` reads `DD_DATABASE_URL`, `DD_DATA_DIR`, `DD_ALLOW_ANONYMOUS_READ`, the limits,
-the job time limits (`DD_JOB_TIME_LIMIT`, `DD_JOB_TIME_LIMIT_<KIND>`) and the sign-in throttle
-(`DD_LOGIN_MAX_FAILURES`, `DD_LOGIN_MAX_FAILURES_PER_ADDRESS`, `DD_LOGIN_WINDOW`); everything else
-takes its value from the defaults below.
+`Settings.from_env()` is the one place the service reads a `DD_*` variable; every other module of
+backend/ gets its value from a Settings (through backend/api/deps.py, or passed in). The table of
+every setting, its variable and its default is docs/settings.md; a setting without a variable
+takes its default below.
 """
 
 from __future__ import annotations
@@ -85,6 +85,8 @@ class LoginLimits:
 
 @dataclass(frozen=True)
 class Settings:
+    """What the service is configured with; each field's variable is in `from_env` and docs/settings.md."""
+
     data_dir: Path = Path("data")
     database_url: str | None = None
     allow_anonymous_read: bool = False
@@ -100,6 +102,19 @@ class Settings:
     limits: Limits = field(default_factory=Limits)
     job_limits: JobLimits = field(default_factory=JobLimits)
     login: LoginLimits = field(default_factory=LoginLimits)
+    # Where clients reach this service (a simulation job streams its run back to it); None: the
+    # address the job's request came in on.
+    public_url: str | None = None
+    # Local job worker processes (None: backend.jobs.executor.DEFAULT_WORKERS), unless
+    # dask_scheduler names a Dask cluster to run the jobs on.
+    job_workers: int | None = None
+    dask_scheduler: str | None = None
+    # The TCP monitoring ingest (backend/monitoring/tcp.py): off unless a port is set; loopback by
+    # default because the robot's stream carries no credentials.
+    ingest_port: int | None = None
+    ingest_host: str = "127.0.0.1"
+    # `dd-designer bench service` only: a file the served app's cProfile is written to.
+    bench_profile: Path | None = None
 
     @classmethod
     def from_env(cls, **overrides) -> Settings:
@@ -117,6 +132,12 @@ class Settings:
             limits=limits,
             job_limits=JobLimits.from_env(env),
             login=LoginLimits.from_env(env),
+            public_url=env.get("DD_PUBLIC_URL") or None,
+            job_workers=int(workers) if (workers := env.get("DD_JOB_WORKERS", "").strip()) else None,
+            dask_scheduler=env.get("DD_DASK_SCHEDULER", "").strip() or None,
+            ingest_port=int(port) if (port := env.get("DD_INGEST_PORT", "").strip()) else None,
+            ingest_host=env.get("DD_INGEST_HOST", cls.ingest_host),
+            bench_profile=Path(env["DD_BENCH_PROFILE"]) if env.get("DD_BENCH_PROFILE") else None,
         )
         if env.get("DD_FRONTEND_DIR"):
             settings = replace(settings, frontend_dir=Path(env["DD_FRONTEND_DIR"]))

@@ -1,7 +1,7 @@
 """The executor seam: where job functions run. Two implementations of one small interface:
 
 - `LocalExecutor`: a small pool of worker processes on this machine (the default);
-- `DaskExecutor`: a Dask distributed cluster, when `DD_DASK_SCHEDULER` names its scheduler.
+- `DaskExecutor`: a Dask distributed cluster, when the settings name its scheduler (`DD_DASK_SCHEDULER`).
 
 Both run the same function, `backend.jobs.kinds.run_job`, and report progress the same way: the job
 calls `progress(fraction, message)`, the executor carries it back to this process and calls the
@@ -18,7 +18,6 @@ from __future__ import annotations
 import logging
 import math
 import multiprocessing
-import os
 import threading
 import time
 from abc import ABC, abstractmethod
@@ -117,7 +116,7 @@ class LocalExecutor(Executor):
 
     def __init__(self, on_progress: OnProgress, workers: int | None = None):
         super().__init__(on_progress)
-        self.workers = workers or int(os.environ.get("DD_JOB_WORKERS", DEFAULT_WORKERS))
+        self.workers = workers or DEFAULT_WORKERS
         self._context = multiprocessing.get_context("forkserver")
         self._context.set_forkserver_preload(["backend.jobs.kinds"])
         self._queue = self._context.Queue()
@@ -289,9 +288,11 @@ class DaskExecutor(Executor):
         self.client.close()
 
 
-def make_executor(on_progress: OnProgress) -> Executor:
-    """A DaskExecutor when DD_DASK_SCHEDULER is set (e.g. tcp://10.0.0.5:8786), else local workers."""
-    address = os.environ.get("DD_DASK_SCHEDULER", "").strip()
-    if address:
-        return DaskExecutor(on_progress, address)
-    return LocalExecutor(on_progress)
+def make_executor(
+    on_progress: OnProgress, *, workers: int | None = None, dask_scheduler: str | None = None
+) -> Executor:
+    """A DaskExecutor on `dask_scheduler` (e.g. tcp://10.0.0.5:8786) when there is one, else
+    `workers` local processes; the service passes Settings.job_workers and .dask_scheduler."""
+    if dask_scheduler:
+        return DaskExecutor(on_progress, dask_scheduler)
+    return LocalExecutor(on_progress, workers)

@@ -6,14 +6,13 @@ n little-endian doubles: its trace in the order of the model's monitor.json. It 
 description, so the run's description names one robot of width n; a dashboard pairs it with the
 model's monitor description. Each connection is one run, `robot-HOST` (then `robot-HOST-PORT`
 if that name is live). The stream carries no credentials: the port listens on loopback unless
-DD_INGEST_HOST says otherwise, and is off unless DD_INGEST_PORT is set.
+the settings say otherwise (`DD_INGEST_HOST`), and is off unless they give a port (`DD_INGEST_PORT`).
 """
 
 from __future__ import annotations
 
 import asyncio
 import logging
-import os
 import struct
 import time
 
@@ -82,12 +81,10 @@ async def _serve_robot(hub: RunHub, reader: asyncio.StreamReader, writer: asynci
         writer.close()
 
 
-async def start(hub: RunHub) -> asyncio.Server | None:
-    """Listen on DD_INGEST_PORT (DD_INGEST_HOST, default 127.0.0.1) if it is set; else None."""
-    port = os.environ.get("DD_INGEST_PORT", "").strip()
-    if not port:
+async def start(hub: RunHub, host: str, port: int | None) -> asyncio.Server | None:
+    """Listen on `host`:`port` (Settings.ingest_host, .ingest_port) if a port is given; else None."""
+    if port is None:
         return None
-    host = os.environ.get("DD_INGEST_HOST", "127.0.0.1")
-    server = await asyncio.start_server(lambda r, w: _serve_robot(hub, r, w), host, int(port))
+    server = await asyncio.start_server(lambda r, w: _serve_robot(hub, r, w), host, port)
     logger.info("TCP monitoring ingest on %s", ", ".join(str(s.getsockname()) for s in server.sockets))
     return server

@@ -1,14 +1,16 @@
-"""The Dask executor: with DD_DASK_SCHEDULER naming a LocalCluster on loopback, a simulation job
+"""The Dask executor: with the settings' dask_scheduler (DD_DASK_SCHEDULER) naming a LocalCluster on loopback, a simulation job
 runs on the cluster's worker process, through the same job function as local workers."""
 
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 
 import pytest
 import yaml
 from websockets.sync.client import connect
 
+from backend.app import create_app
 from backend.jobs.executor import DASK_TOPIC, DaskExecutor
 from tests.backend.conftest import examples_dir
 from tests.backend.live_server import LiveServer, token_for
@@ -24,8 +26,8 @@ def cluster():
         yield local
 
 
-def test_a_simulation_job_runs_on_the_dask_cluster(cluster, app, db, monkeypatch):
-    monkeypatch.setenv("DD_DASK_SCHEDULER", cluster.scheduler_address)
+def test_a_simulation_job_runs_on_the_dask_cluster(cluster, settings, db):
+    app = create_app(replace(settings, dask_scheduler=cluster.scheduler_address), database=db)
     token = token_for(db, "olga")
     keeper = yaml.safe_load((examples_dir() / "goalkeeper.yaml").read_text())
     with LiveServer(app) as server, server.client(token) as client:

@@ -6,11 +6,13 @@ from __future__ import annotations
 
 import json
 import threading
+from dataclasses import replace
 
 import pytest
 from websockets.exceptions import ConnectionClosed
 from websockets.sync.client import connect
 
+from backend.app import create_app
 from backend.jobs.executor import DASK_TOPIC, DaskExecutor
 from tests.backend.conftest import example_document
 from tests.backend.live_server import LiveServer, token_for, wait_for
@@ -32,8 +34,12 @@ def token(db):
 
 
 @pytest.fixture
-def server(app, monkeypatch):
-    monkeypatch.setenv("DD_JOB_WORKERS", "1")  # one worker: a second job waits in the queue
+def settings(settings):
+    return replace(settings, job_workers=1)  # one worker: a second job waits in the queue
+
+
+@pytest.fixture
+def server(app):
     with LiveServer(app) as live:
         yield live
 
@@ -212,10 +218,10 @@ def cluster():
         yield local
 
 
-def test_a_running_job_on_dask_stops_at_its_next_report(cluster, app, token, monkeypatch):
+def test_a_running_job_on_dask_stops_at_its_next_report(cluster, settings, db, token):
     import distributed
 
-    monkeypatch.setenv("DD_DASK_SCHEDULER", cluster.scheduler_address)
+    app = create_app(replace(settings, dask_scheduler=cluster.scheduler_address), database=db)
     with LiveServer(app) as server, server.client(token) as client:
         assert isinstance(app.state.jobs.executor, DaskExecutor)
         model = client.post("/api/models", json={"document": example_document("goalkeeper")}).json()

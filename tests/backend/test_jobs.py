@@ -303,16 +303,19 @@ def test_job_progress_is_only_for_readers(server, db, owner):
     finished(owner, job["id"])
 
 
-def test_a_simulation_that_cannot_reach_its_monitoring_stream_fails_saying_so(server, owner, monkeypatch):
-    monkeypatch.setenv("DD_PUBLIC_URL", "http://127.0.0.1:9")  # the discard port: nobody listens
-    model = create_model(owner, example_document("goalkeeper"))
-    params = {"scenario": "penalty", "seconds": 1.0}
-    job = owner.post(f"/api/models/{model['id']}/jobs", json={"kind": "simulate", "params": params}).json()
-    done = finished(owner, job["id"])
-    assert done["state"] == "failed"
-    assert done["error"].startswith("cannot stream the run to ws://127.0.0.1:9/ws/ingest/job-")
-    with server.client(owner.headers["authorization"].split()[1]) as client:
-        assert client.get("/api/runs").json() == []  # the run that never got its source is gone
+def test_a_simulation_that_cannot_reach_its_monitoring_stream_fails_saying_so(settings, db):
+    # DD_PUBLIC_URL at the discard port: nobody listens
+    app = create_app(replace(settings, public_url="http://127.0.0.1:9"), database=db)
+    with LiveServer(app) as server, server.client(token_for(db, "olga")) as owner:
+        model = create_model(owner, example_document("goalkeeper"))
+        params = {"scenario": "penalty", "seconds": 1.0}
+        job = owner.post(
+            f"/api/models/{model['id']}/jobs", json={"kind": "simulate", "params": params}
+        ).json()
+        done = finished(owner, job["id"])
+        assert done["state"] == "failed"
+        assert done["error"].startswith("cannot stream the run to ws://127.0.0.1:9/ws/ingest/job-")
+        assert owner.get("/api/runs").json() == []  # the run that never got its source is gone
 
 
 def test_time_limits_come_from_the_settings_and_a_paced_run_adds_its_wall_time(monkeypatch):

@@ -9,12 +9,14 @@ import socket
 import struct
 import threading
 import time
+from dataclasses import replace
 
 import pytest
 import yaml
 from websockets.exceptions import ConnectionClosed
 from websockets.sync.client import connect
 
+from backend.app import create_app
 from backend.messages import RunMessage
 from backend.monitoring.hub import QUEUE_FRAMES, RunHub
 from backend.monitoring.source import MonitorSource
@@ -248,12 +250,12 @@ def test_hub_drops_oldest_frames_of_a_full_queue_and_counts_them():
     asyncio.run(scenario())
 
 
-def test_the_robot_programs_tcp_monitoring_stream_becomes_a_run(app, db, monkeypatch):
+def test_the_robot_programs_tcp_monitoring_stream_becomes_a_run(settings, db):
     """The C++ robot's `--monitor HOST:PORT` format: "DDMN", version, cycle, n, n doubles."""
     with socket.socket() as probe:
         probe.bind(("127.0.0.1", 0))
         port = probe.getsockname()[1]
-    monkeypatch.setenv("DD_INGEST_PORT", str(port))
+    app = create_app(replace(settings, ingest_port=port), database=db)  # DD_INGEST_PORT
     token = token_for(db, "sam")
     with LiveServer(app) as server:
         robot = socket.create_connection(("127.0.0.1", port))

@@ -4,27 +4,14 @@ for one user name or from one address are answered 429 for a while (backend/core
 from __future__ import annotations
 
 import math
-import threading
 
-from fastapi import APIRouter, FastAPI, HTTPException, Request, Response, status
+from fastapi import APIRouter, HTTPException, Request, Response, status
 
-from backend.api.deps import SessionDep, SettingsDep
-from backend.core.throttle import LoginThrottle
+from backend.api.deps import SessionDep, SettingsDep, ThrottleDep
 from backend.crud import users
 from backend.schemas import LoginRequest, Message, UserPublic
 
 router = APIRouter(prefix="/auth", tags=["auth"])
-
-_throttle_lock = threading.Lock()
-
-
-def get_throttle(app: FastAPI) -> LoginThrottle:
-    """The app's sign-in throttle, made on first use (tests put their own, with their own clock)."""
-    with _throttle_lock:
-        throttle = getattr(app.state, "login_throttle", None)
-        if throttle is None:
-            throttle = app.state.login_throttle = LoginThrottle(app.state.settings.login)
-        return throttle
 
 
 def duration(seconds: int) -> str:
@@ -45,11 +32,15 @@ def duration(seconds: int) -> str:
     },
 )
 def login(
-    body: LoginRequest, request: Request, response: Response, session: SessionDep, settings: SettingsDep
+    body: LoginRequest,
+    request: Request,
+    response: Response,
+    session: SessionDep,
+    settings: SettingsDep,
+    throttle: ThrottleDep,
 ) -> UserPublic:
     """Check the password and set the session cookie; the answer is the signed-in user. After too
     many failures for the user name (or from the address) the password is not even checked: 429."""
-    throttle = get_throttle(request.app)
     address = request.client.host if request.client else None
     blocked = throttle.wait(body.username, address)
     if blocked is not None:

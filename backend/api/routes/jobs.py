@@ -7,80 +7,38 @@ connected; its progress is in `GET /api/jobs/{id}` and streamed on `/ws/jobs/{id
 
 from __future__ import annotations
 
-import asyncio
 import io
-import os
 import zipfile
-from contextlib import asynccontextmanager
 
-from fastapi import APIRouter, FastAPI, HTTPException, Request, status
+from fastapi import APIRouter, HTTPException, Request, status
 from fastapi.responses import JSONResponse, Response
 from pydantic import ValidationError
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
-from backend.api.deps import CurrentUser, Reader, SessionDep, SettingsDep
+from backend.api.deps import (
+    CurrentUser,
+    HubDep,
+    JobsDep,
+    ReadableJob,
+    ReadableModel,
+    SessionDep,
+    SettingsDep,
+    WritableModel,
+    authorize_for,
+)
 from backend.api.errors import field_error
-from backend.api.permissions import authorize
 from backend.artifacts import open_blob
 from backend.crud.revisions import get_revision, head_of
-from backend.jobs.service import JobService
 from backend.jobs.wire import PARAMS, ArtifactPublic, JobCreate, JobEnded, JobPublic
 from backend.models import Artifact, Job, User
-from backend.monitoring import tcp
 from backend.monitoring.hub import RunHub
 from backend.schemas import Message
+from backend.services import job_run_name
 
-
-def get_hub(app: FastAPI) -> RunHub:
-    hub = getattr(app.state, "hub", None)
-    if hub is None:
-        hub = app.state.hub = RunHub()
-    return hub
-
-
-def get_jobs(app: FastAPI) -> JobService:
-    """The app's job service; made on first use when the app runs without its lifespan."""
-    service = getattr(app.state, "jobs", None)
-    if service is None:
-        service = app.state.jobs = _service(app)
-    return service
-
-
-def _service(app: FastAPI) -> JobService:
-    hub = get_hub(app)
-    # A simulation job's run that never got its source (the job failed first) goes with the job.
-    return JobService(
-        app.state.db,
-        on_finished=lambda job_id: hub.close_soon(job_run_name(job_id)),
-        limits=app.state.settings.job_limits,
-    )
-
-
-@asynccontextmanager
-async def lifespan(app: FastAPI):
-    hub = get_hub(app)
-    hub.loop = asyncio.get_running_loop()
-    service = app.state.jobs = _service(app)
-    # Whatever is queued or running now was left by a previous server process.
-    await asyncio.to_thread(service.recover)
-    app.state.tcp_ingest = await tcp.start(hub)
-    try:
-        yield
-    finally:
-        if app.state.tcp_ingest is not None:
-            app.state.tcp_ingest.close()
-        await asyncio.to_thread(service.close)
-        app.state.jobs = None
-
-
-router = APIRouter(tags=["jobs"], lifespan=lifespan)
+router = APIRouter(tags=["jobs"])
 
 NOT_FOUND = {404: {"model": Message, "description": "No such job or model, or you may not read it."}}
-
-
-def job_run_name(job_id: int) -> str:
-    return f"job-{job_id}"
 
 
 def job_public(session: Session, job: Job) -> JobPublic:
@@ -115,20 +73,9 @@ def job_public(session: Session, job: Job) -> JobPublic:
     )
 
 
-def readable_job(session: Session, user: User | None, job_id: int, anonymous_read: bool) -> Job:
-    job = session.get(Job, job_id)
-    if job is None or job.model_id is None:
-        raise HTTPException(status.HTTP_404_NOT_FOUND, f"no job {job_id}")
-    try:
-        authorize(session, user, job.model_id, "read", anonymous_read=anonymous_read)
-    except HTTPException as exc:
-        raise HTTPException(status.HTTP_404_NOT_FOUND, f"no job {job_id}") from exc
-    return job
-
-
-def _monitor_target(request: Request, hub: RunHub, model_id: int):
-    """Where a simulation job streams: the service's own ingest endpoint, with a one-run key."""
-    base = os.environ.get("DD_PUBLIC_URL") or str(request.base_url)
+def _monitor_target(base: str, hub: RunHub, model_id: int):
+    """Where a simulation job streams: the service's own ingest endpoint at `base` (the settings'
+    public_url, else the address the request came in on), with a one-run key."""
     base = base.rstrip("/").replace("https://", "wss://").replace("http://", "ws://")
 
     def target(job_id: int) -> dict[str, str]:
@@ -147,15 +94,17 @@ def _monitor_target(request: Request, hub: RunHub, model_id: int):
 )
 def create_job(
     model_id: int,
+    model: WritableModel,
     body: JobCreate,
     request: Request,
     user: CurrentUser,
     session: SessionDep,
     settings: SettingsDep,
+    hub: HubDep,
+    jobs: JobsDep,
 ):
     """Queue a job on a revision (default: the head of the default branch) and answer at once;
     poll `GET /api/jobs/{id}` or watch `/ws/jobs/{id}`. `params` depend on `kind`."""
-    model, _role = authorize(session, user, model_id, "write", anonymous_read=settings.allow_anonymous_read)
     try:
         params = PARAMS[body.kind].model_validate(body.params).model_dump(mode="json")
     except ValidationError as exc:
@@ -180,8 +129,8 @@ def create_job(
             )
     monitor = None
     if body.kind == "simulate" and params.get("stream"):
-        monitor = _monitor_target(request, get_hub(request.app), model_id)
-    job = get_jobs(request.app).create(
+        monitor = _monitor_target(settings.public_url or str(request.base_url), hub, model_id)
+    job = jobs.create(
         session,
         model_id=model.id,
         revision=revision,
@@ -200,9 +149,8 @@ def create_job(
     response_model=list[JobPublic],
     responses=NOT_FOUND,
 )
-def list_jobs(model_id: int, user: Reader, session: SessionDep, settings: SettingsDep) -> list[JobPublic]:
+def list_jobs(model_id: int, _model: ReadableModel, session: SessionDep) -> list[JobPublic]:
     """The model's jobs, newest first (at most 100)."""
-    authorize(session, user, model_id, "read", anonymous_read=settings.allow_anonymous_read)
     jobs = session.scalars(select(Job).where(Job.model_id == model_id).order_by(Job.id.desc()).limit(100))
     return [job_public(session, job) for job in jobs]
 
@@ -213,8 +161,8 @@ def list_jobs(model_id: int, user: Reader, session: SessionDep, settings: Settin
     response_model=JobPublic,
     responses=NOT_FOUND,
 )
-def get_job(job_id: int, user: Reader, session: SessionDep, settings: SettingsDep) -> JobPublic:
-    return job_public(session, readable_job(session, user, job_id, settings.allow_anonymous_read))
+def get_job(job_id: int, job: ReadableJob, session: SessionDep) -> JobPublic:
+    return job_public(session, job)
 
 
 @router.post(
@@ -234,17 +182,17 @@ def cancel_job(
     request: Request,
     response: Response,
     user: CurrentUser,
+    job: ReadableJob,
     session: SessionDep,
-    settings: SettingsDep,
+    jobs: JobsDep,
 ):
     """Cancel a job: a queued one is `cancelled` at once (200); a running one is asked to stop
     (202, its message says so) and becomes `cancelled` when its worker stops it at its next progress
     report, or keeps its outcome if it ends first. Watch `/ws/jobs/{id}` for the end."""
-    job = readable_job(session, user, job_id, settings.allow_anonymous_read)
-    authorize(session, user, job.model_id, "write", anonymous_read=settings.allow_anonymous_read)
+    authorize_for(request, session, user, job.model_id, "write")
     session.commit()  # no transaction of ours stays open while the job service writes the row
     try:
-        answer = get_jobs(request.app).cancel(job_id, by=user.name)
+        answer = jobs.cancel(job_id, by=user.name)
     except TimeoutError:
         raise HTTPException(
             status.HTTP_503_SERVICE_UNAVAILABLE, "the job service is busy; try again"
@@ -272,10 +220,7 @@ def _artifact_bytes(artifact: Artifact, session: Session) -> bytes:
     response_class=Response,
     responses={**NOT_FOUND, 200: {"content": {"application/octet-stream": {}}, "description": "The file."}},
 )
-def get_artifact(
-    job_id: int, artifact_id: int, user: Reader, session: SessionDep, settings: SettingsDep
-) -> Response:
-    readable_job(session, user, job_id, settings.allow_anonymous_read)
+def get_artifact(job_id: int, artifact_id: int, _job: ReadableJob, session: SessionDep) -> Response:
     artifact = session.get(Artifact, artifact_id)
     if artifact is None or artifact.job_id != job_id:
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"no artifact {artifact_id} in job {job_id}")
@@ -296,8 +241,7 @@ def get_artifact(
         200: {"content": {"application/zip": {}}, "description": "A zip of the job's files."},
     },
 )
-def get_artifacts_zip(job_id: int, user: Reader, session: SessionDep, settings: SettingsDep) -> Response:
-    job = readable_job(session, user, job_id, settings.allow_anonymous_read)
+def get_artifacts_zip(job_id: int, job: ReadableJob, session: SessionDep) -> Response:
     buffer = io.BytesIO()
     with zipfile.ZipFile(buffer, "w", compression=zipfile.ZIP_DEFLATED) as archive:
         for artifact in session.scalars(

@@ -13,7 +13,7 @@ from __future__ import annotations
 import asyncio
 import time
 
-from fastapi import APIRouter, HTTPException, WebSocket, WebSocketDisconnect
+from fastapi import APIRouter, WebSocket, WebSocketDisconnect
 from pydantic import ValidationError
 
 from backend.api.connections import (
@@ -22,12 +22,13 @@ from backend.api.connections import (
     close_quietly,
     in_db,
     open_connection,
+    readable_job,
     reader_of,
     strict_json,
     until_disconnect,
     user_of,
 )
-from backend.api.routes.jobs import get_hub, get_jobs, readable_job
+from backend.api.deps import HubDep, JobsDep, SettingsDep
 from backend.crud.revisions import head_of
 from backend.drafts import Draft
 from backend.jobs.service import snapshot
@@ -46,16 +47,15 @@ MAX_INGEST_ERRORS = 100
 
 
 @router.websocket("/ws/models/{model_id}/live")
-async def live_validation(websocket: WebSocket, model_id: int) -> None:
+async def live_validation(websocket: WebSocket, model_id: int, settings: SettingsDep) -> None:
     """Send `{"document": MODEL}` (the whole draft) or `{"processor": NAME, "code": TEXT}` (one
     processor's code against the last draft; the draft starts as the head revision), optionally
     with `"seq"`; each answer is `{"type": "check", "seq", "ok", "diagnostics", "schedule",
     "elapsed_ms"}` or `{"type": "error", "seq", "error", "loc"}`. Needs read access to the model."""
-    settings = websocket.app.state.settings
 
     def head(session):
         user = reader_of(websocket, session)
-        model = authorize_model(session, user, model_id, "read", settings.allow_anonymous_read)
+        model = authorize_model(websocket, session, user, model_id, "read")
         revision = head_of(session, model)
         return revision.document if revision is not None else None
 
@@ -110,11 +110,9 @@ def _int_param(websocket: WebSocket, name: str, default: int, low: int, high: in
 
 
 @router.websocket("/ws/runs/{name}")
-async def watch_run(websocket: WebSocket, name: str) -> None:
+async def watch_run(websocket: WebSocket, name: str, hub: HubDep) -> None:
     """The monitor description, then batches of frames (backend/monitoring/frames.py), then the end.
     `?max_batch=N` (1..50) caps the frames per message for a client that wants them in small bites."""
-    hub = get_hub(websocket.app)
-    settings = websocket.app.state.settings
 
     def allowed(session):
         user = reader_of(websocket, session)
@@ -122,7 +120,7 @@ async def watch_run(websocket: WebSocket, name: str) -> None:
         if run is None or run.ended:
             raise Refused(404, f"no live run {name}")
         if run.model_id is not None:
-            authorize_model(session, user, run.model_id, "read", settings.allow_anonymous_read)
+            authorize_model(websocket, session, user, run.model_id, "read")
         return run
 
     ok, run = await open_connection(websocket, allowed)
@@ -146,10 +144,9 @@ async def watch_run(websocket: WebSocket, name: str) -> None:
 
 
 @router.websocket("/ws/ingest/{name}")
-async def ingest(websocket: WebSocket, name: str) -> None:
+async def ingest(websocket: WebSocket, name: str, hub: HubDep) -> None:
     """A source pushes a run: the monitor description first, then frames (backend/monitoring/frames.py).
     A signed-in user may push any new run; a simulation job pushes its own run with its key (`?key=`)."""
-    hub = get_hub(websocket.app)
     key = websocket.query_params.get("key")
 
     def attach(session):
@@ -206,20 +203,14 @@ async def ingest(websocket: WebSocket, name: str) -> None:
 
 
 @router.websocket("/ws/jobs/{job_id}")
-async def watch_job(websocket: WebSocket, job_id: int) -> None:
+async def watch_job(websocket: WebSocket, job_id: int, jobs: JobsDep) -> None:
     """The job's state now, then each change (`{id, state, progress, message, error}`) until it
     has succeeded, failed or been cancelled; then the server closes."""
-    settings = websocket.app.state.settings
-    events = get_jobs(websocket.app).events
+    events = jobs.events
     watch = None
 
     def current(session):
-        user = reader_of(websocket, session)
-        try:
-            job = readable_job(session, user, job_id, settings.allow_anonymous_read)
-        except HTTPException as exc:
-            raise Refused(exc.status_code, str(exc.detail)) from None
-        return snapshot(job)
+        return snapshot(readable_job(websocket, session, reader_of(websocket, session), job_id))
 
     await websocket.accept()
     watch = events.watch(job_id)  # before reading the row, so that no change falls in between

@@ -4,8 +4,7 @@ from __future__ import annotations
 
 from fastapi import APIRouter, HTTPException, status
 
-from backend.api.deps import CurrentUser, Reader, SessionDep, SettingsDep
-from backend.api.permissions import authorize
+from backend.api.deps import ManagedModel, ReadableModel, SessionDep
 from backend.crud import models as crud
 from backend.crud import users
 from backend.models import Membership, Model
@@ -22,10 +21,7 @@ NOT_FOUND = {404: {"model": Message, "description": "No such model, or you may n
     response_model=list[MemberPublic],
     responses=NOT_FOUND,
 )
-def list_members(
-    model_id: int, user: Reader, session: SessionDep, settings: SettingsDep
-) -> list[MemberPublic]:
-    authorize(session, user, model_id, "read", anonymous_read=settings.allow_anonymous_read)
+def list_members(model_id: int, _model: ReadableModel, session: SessionDep) -> list[MemberPublic]:
     return [MemberPublic(user=m.user.name, role=m.role) for m in crud.members(session, model_id)]
 
 
@@ -42,14 +38,8 @@ def _guard_last_owner(session, model: Model, member: Membership | None, new_role
     responses={**NOT_FOUND, 403: {"model": Message}, 409: {"model": Message}},
 )
 def set_member(
-    model_id: int,
-    username: str,
-    body: MemberSet,
-    user: CurrentUser,
-    session: SessionDep,
-    settings: SettingsDep,
+    model_id: int, model: ManagedModel, username: str, body: MemberSet, session: SessionDep
 ) -> MemberPublic:
-    model, _role = authorize(session, user, model_id, "manage", anonymous_read=settings.allow_anonymous_read)
     target = users.get_by_name(session, username)
     if target is None:
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"no user {username!r}")
@@ -69,10 +59,7 @@ def set_member(
     response_model=Message,
     responses={**NOT_FOUND, 403: {"model": Message}, 409: {"model": Message}},
 )
-def remove_member(
-    model_id: int, username: str, user: CurrentUser, session: SessionDep, settings: SettingsDep
-) -> Message:
-    model, _role = authorize(session, user, model_id, "manage", anonymous_read=settings.allow_anonymous_read)
+def remove_member(model_id: int, model: ManagedModel, username: str, session: SessionDep) -> Message:
     target = users.get_by_name(session, username)
     member = session.get(Membership, (model.id, target.id)) if target else None
     if member is None:

@@ -10,8 +10,15 @@ import yaml
 from fastapi import APIRouter, File, Form, HTTPException, Query, UploadFile, status
 from fastapi.responses import Response
 
-from backend.api.deps import CurrentUser, Reader, SessionDep, SettingsDep
-from backend.api.permissions import authorize
+from backend.api.deps import (
+    CurrentUser,
+    ManagedModel,
+    ReadableModel,
+    Reader,
+    SessionDep,
+    SettingsDep,
+)
+from backend.api.permissions import role_of
 from backend.api.wire import model_detail
 from backend.checking import check_or_none
 from backend.crud import models as crud
@@ -105,10 +112,9 @@ def import_model(
     response_model=ModelDetail,
     responses=NOT_FOUND,
 )
-def read_model(model_id: int, user: Reader, session: SessionDep, settings: SettingsDep) -> ModelDetail:
+def read_model(model_id: int, model: ReadableModel, user: Reader, session: SessionDep) -> ModelDetail:
     """The model with the head revision of its default branch, including its `document`."""
-    model, role = authorize(session, user, model_id, "read", anonymous_read=settings.allow_anonymous_read)
-    return model_detail(session, model, head_of(session, model), role)
+    return model_detail(session, model, head_of(session, model), role_of(session, user, model))
 
 
 @router.patch(
@@ -118,9 +124,9 @@ def read_model(model_id: int, user: Reader, session: SessionDep, settings: Setti
     responses={**NOT_FOUND, 403: {"model": Message}, 422: {"description": "No such branch."}},
 )
 def update_model(
-    model_id: int, body: ModelUpdate, user: CurrentUser, session: SessionDep, settings: SettingsDep
+    model_id: int, model: ManagedModel, body: ModelUpdate, user: CurrentUser, session: SessionDep
 ) -> ModelDetail:
-    model, role = authorize(session, user, model_id, "manage", anonymous_read=settings.allow_anonymous_read)
+    role = role_of(session, user, model)
     if body.default_branch is not None:
         if head_of(session, model, body.default_branch) is None:
             raise DocumentError(["body", "default_branch"], f"no branch {body.default_branch!r}")
@@ -151,13 +157,11 @@ def _download_name(name: str) -> str:
 )
 def export_model(
     model_id: int,
-    user: Reader,
+    model: ReadableModel,
     session: SessionDep,
-    settings: SettingsDep,
     format: Annotated[Literal["yaml", "json"], Query(description="File format.")] = "yaml",
     revision: Annotated[int | None, Query(description="A revision id (default: the head).")] = None,
 ) -> Response:
-    model, _role = authorize(session, user, model_id, "read", anonymous_read=settings.allow_anonymous_read)
     rev = head_of(session, model) if revision is None else get_revision(session, model.id, revision)
     if rev is None:
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"no revision {revision} of model {model_id}")

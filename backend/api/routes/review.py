@@ -6,8 +6,7 @@ from typing import Annotated
 
 from fastapi import APIRouter, HTTPException, Query, status
 
-from backend.api.deps import CurrentUser, Reader, SessionDep, SettingsDep
-from backend.api.permissions import authorize
+from backend.api.deps import CommentableModel, CurrentUser, ReadableModel, ReviewableModel, SessionDep
 from backend.api.wire import comment_public
 from backend.crud import review as crud
 from backend.crud.revisions import get_revision, review_states
@@ -39,15 +38,13 @@ def _revision(session, model_id: int, revision_id: int) -> Revision:
 @router.get("/diff", summary="Structural diff of two revisions", response_model=Diff, responses=NOT_FOUND)
 def diff(
     model_id: int,
-    user: Reader,
+    _model: ReadableModel,
     session: SessionDep,
-    settings: SettingsDep,
     base: Annotated[int, Query(description="The older revision.")],
     head: Annotated[int, Query(description="The newer revision.")],
 ) -> Diff:
     """Processors, states and parameters added, removed and changed from `base` to `head`, a unified
     diff of each changed processor's code, and whether the change touches only the layout."""
-    authorize(session, user, model_id, "read", anonymous_read=settings.allow_anonymous_read)
     old, new = _revision(session, model_id, base), _revision(session, model_id, head)
     return Diff(base=old.id, head=new.id, **diff_documents(old.document, new.document))
 
@@ -82,14 +79,12 @@ def _check_anchor(revision: Revision, body: CommentCreate) -> None:
 def list_comments(
     model_id: int,
     revision_id: int,
-    user: Reader,
+    _model: ReadableModel,
     session: SessionDep,
-    settings: SettingsDep,
     processor: Annotated[
         str | None, Query(max_length=200, description="Only comments on this processor.")
     ] = None,
 ) -> list[CommentPublic]:
-    authorize(session, user, model_id, "read", anonymous_read=settings.allow_anonymous_read)
     _revision(session, model_id, revision_id)
     return [comment_public(c) for c in crud.comments(session, revision_id, processor)]
 
@@ -104,13 +99,12 @@ def list_comments(
 def add_comment(
     model_id: int,
     revision_id: int,
+    _model: CommentableModel,
     body: CommentCreate,
     user: CurrentUser,
     session: SessionDep,
-    settings: SettingsDep,
 ) -> CommentPublic:
     """A comment on the revision, optionally anchored to a processor (and a line of its code) or a state."""
-    authorize(session, user, model_id, "comment", anonymous_read=settings.allow_anonymous_read)
     revision = _revision(session, model_id, revision_id)
     _check_anchor(revision, body)
     comment = crud.add_comment(
@@ -139,10 +133,7 @@ def _status(session, revision_id: int) -> ReviewStatus:
     response_model=ReviewStatus,
     responses=NOT_FOUND,
 )
-def read_review(
-    model_id: int, revision_id: int, user: Reader, session: SessionDep, settings: SettingsDep
-) -> ReviewStatus:
-    authorize(session, user, model_id, "read", anonymous_read=settings.allow_anonymous_read)
+def read_review(model_id: int, revision_id: int, _model: ReadableModel, session: SessionDep) -> ReviewStatus:
     _revision(session, model_id, revision_id)
     return _status(session, revision_id)
 
@@ -156,13 +147,12 @@ def read_review(
 def set_review(
     model_id: int,
     revision_id: int,
+    _model: ReviewableModel,
     body: ReviewSet,
     user: CurrentUser,
     session: SessionDep,
-    settings: SettingsDep,
 ) -> ReviewStatus:
     """Approve, request changes, or reopen. Each verdict is kept; the newest is the state."""
-    authorize(session, user, model_id, "review", anonymous_read=settings.allow_anonymous_read)
     _revision(session, model_id, revision_id)
     crud.set_review(session, revision_id, user, body.state, body.comment)
     return _status(session, revision_id)

@@ -7,8 +7,7 @@ from typing import Annotated
 from fastapi import APIRouter, File, Form, HTTPException, Query, UploadFile, status
 from fastapi.responses import JSONResponse
 
-from backend.api.deps import CurrentUser, Reader, SessionDep, SettingsDep
-from backend.api.permissions import authorize
+from backend.api.deps import CurrentUser, ReadableModel, SessionDep, SettingsDep, WritableModel
 from backend.api.wire import revision_public, revision_summaries
 from backend.checking import check_or_none
 from backend.crud import revisions as crud
@@ -40,15 +39,13 @@ SAVE_RESPONSES = {
 @router.get("/revisions", summary="List revisions", response_model=list[RevisionSummary], responses=NOT_FOUND)
 def list_revisions(
     model_id: int,
-    user: Reader,
+    _model: ReadableModel,
     session: SessionDep,
-    settings: SettingsDep,
     branch: Annotated[BranchName | None, Query(description="Only revisions created on this branch.")] = None,
     limit: Annotated[int, Query(ge=1, le=1000)] = 100,
     offset: Annotated[int, Query(ge=0, le=10**9)] = 0,
 ) -> list[RevisionSummary]:
     """Newest first, without documents."""
-    authorize(session, user, model_id, "read", anonymous_read=settings.allow_anonymous_read)
     rows = crud.list_revisions(session, model_id, branch=branch, limit=limit, offset=offset)
     return revision_summaries(session, rows)
 
@@ -57,10 +54,9 @@ def list_revisions(
     "/revisions/{revision_id}", summary="Get a revision", response_model=RevisionPublic, responses=NOT_FOUND
 )
 def read_revision(
-    model_id: int, revision_id: int, user: Reader, session: SessionDep, settings: SettingsDep
+    model_id: int, revision_id: int, _model: ReadableModel, session: SessionDep
 ) -> RevisionPublic:
     """One revision with its document and the checker's answer from when it was saved."""
-    authorize(session, user, model_id, "read", anonymous_read=settings.allow_anonymous_read)
     revision = crud.get_revision(session, model_id, revision_id)
     if revision is None:
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"no revision {revision_id} of model {model_id}")
@@ -68,10 +64,7 @@ def read_revision(
 
 
 @router.get("/branches", summary="List branches", response_model=list[BranchPublic], responses=NOT_FOUND)
-def list_branches(
-    model_id: int, user: Reader, session: SessionDep, settings: SettingsDep
-) -> list[BranchPublic]:
-    model, _role = authorize(session, user, model_id, "read", anonymous_read=settings.allow_anonymous_read)
+def list_branches(model_id: int, model: ReadableModel) -> list[BranchPublic]:
     return [
         BranchPublic(name=b.name, head=b.head_revision_id, created_at=b.created_at) for b in model.branches
     ]
@@ -86,6 +79,7 @@ def list_branches(
 )
 def save_revision(
     model_id: int,
+    model: WritableModel,
     body: RevisionCreate,
     user: CurrentUser,
     session: SessionDep,
@@ -105,14 +99,12 @@ def save_revision(
     A document with errors is stored as well, so that no work is lost; `ok` is then false.
     """
     return _store(
-        session, settings, user, model_id, body.base, body.document, body.message, body.branch or branch
+        session, settings, user, model, body.base, body.document, body.message, body.branch or branch
     )
 
 
-def _store(
-    session, settings, user, model_id: int, base_id: int, document: dict, message: str, branch: str | None
-):
-    model, _role = authorize(session, user, model_id, "write", anonymous_read=settings.allow_anonymous_read)
+def _store(session, settings, user, model, base_id: int, document: dict, message: str, branch: str | None):
+    model_id = model.id
     enforce_limits(document, settings.limits)
     base = crud.get_revision(session, model.id, base_id)
     if base is None:
@@ -143,6 +135,7 @@ def _store(
 )
 def import_revision(
     model_id: int,
+    model: WritableModel,
     file: Annotated[UploadFile, File(description="A model document, YAML (.yaml/.yml) or JSON (.json).")],
     base: Annotated[int, Form(description="The revision the file's content was based on.")],
     user: CurrentUser,
@@ -155,4 +148,4 @@ def import_revision(
     filename = file.filename or "upload"
     document = parse_file(filename, file.file.read(), settings.limits)
     text = message if message is not None else f"Imported from {filename}"
-    return _store(session, settings, user, model_id, base, document, text, branch)
+    return _store(session, settings, user, model, base, document, text, branch)

@@ -4,26 +4,24 @@ from __future__ import annotations
 
 from fastapi import APIRouter, HTTPException, Request
 
-from backend.api.deps import Reader, SessionDep, SettingsDep
-from backend.api.permissions import authorize
-from backend.api.routes.jobs import get_hub
+from backend.api.deps import HubDep, Reader, SessionDep, authorize_for
 from backend.jobs.wire import RunPublic
 
 router = APIRouter(tags=["jobs"])
 
 
 @router.get("/runs", summary="List live monitoring runs", response_model=list[RunPublic])
-def list_runs(request: Request, user: Reader, session: SessionDep, settings: SettingsDep) -> list[RunPublic]:
+def list_runs(request: Request, user: Reader, session: SessionDep, hub: HubDep) -> list[RunPublic]:
     """Runs with a source pushing frames (a simulation job, an outside source on `/ws/ingest/{name}`)
     or waiting for one (a simulation job that has not started yet). Runs of a model you may not
     read are left out."""
     listed = []
-    for run in get_hub(request.app).runs():
+    for run in hub.runs():
         if run.ended:
             continue
         if run.model_id is not None:
             try:
-                authorize(session, user, run.model_id, "read", anonymous_read=settings.allow_anonymous_read)
+                authorize_for(request, session, user, run.model_id, "read")
             except HTTPException:
                 continue
         listed.append(
