@@ -164,9 +164,9 @@ def authorize_for(
 class ModelAccess:
     """Dependency: the model of the path's `model_id`, if the caller has `capability` on it.
 
-    `model: Annotated[Model, Depends(ModelAccess("write"))]` answers as the route's own
-    `authorize(...)` call did: 401 without a user (reading may be anonymous where the settings
-    allow it), then 404 for a model the caller may not read, then 403 for a missing role."""
+    `model: Annotated[Model, Depends(ModelAccess("write"))]` answers 401 without a user (reading
+    may be anonymous where the settings allow it), then 404 for a model the caller may not read,
+    then 403 for a missing role; as a dependency it does so before the body is validated."""
 
     def __init__(self, capability: Capability):
         self.capability = capability
