@@ -352,6 +352,8 @@ def test_adding_a_processor_a_state_and_a_parameter_and_deleting_a_node(signed_i
     page.get_by_label("value of GAMMA").press("Enter")
 
     page.get_by_test_id("processor-kicker").click()
+    # Delete removes what is selected: wait until the click has selected it (a busy machine is slow).
+    expect(page.locator(".react-flow__node.selected").get_by_test_id("processor-kicker")).to_be_visible()
     page.keyboard.press("Delete")
     expect(page.get_by_test_id("processor-kicker")).to_have_count(0)
     save(page, "a kick target and a parameter")
