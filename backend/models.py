@@ -1,5 +1,5 @@
 """The database tables (SQLAlchemy 2 ORM). Migrations in migrations/versions/ must match these exactly;
-tests/backend/test_migrations.py fails when they drift apart.
+tests/backend/core/test_migrations.py fails when they drift apart.
 
 Revisions are immutable: nothing updates a revision row. What moves is a branch head
 (`branches.head_revision_id`), always by compare-and-set (crud/revisions.py).

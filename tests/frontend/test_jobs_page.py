@@ -250,7 +250,7 @@ def test_a_benchmark_shows_means_and_intervals_of_both_revisions(signed_in):
     table = page.get_by_test_id("benchmark")
     expect(table.locator("thead")).to_contain_text(f"revision #{head}")
     expect(table.locator("thead")).to_contain_text(f"against #{head}")
-    # The page shows the service's figures (their arithmetic is tested in tests/backend/test_jobs.py).
+    # The page shows the service's figures (their arithmetic is tested in tests/backend/api/routes/test_jobs.py).
     rates = [m["shots"]["saved"] / m["shots"]["on_target"] for m in result["runs"]["revision"]]
     figure = result["summary"]["revision"]["metrics"]["save rate (saved / on target)"]
     assert figure["values"] == rates

@@ -12,7 +12,7 @@ import pytest
 
 from backend.core.config import REPO_ROOT
 
-SELECTED = "tests/backend/test_migrations.py::test_orm_models_match_migrations"
+SELECTED = "tests/backend/core/test_migrations.py::test_orm_models_match_migrations"
 
 
 def _pytest(env_url: str | None) -> subprocess.CompletedProcess:

@@ -9,7 +9,7 @@ import yaml
 
 from tests.codegen.models import base
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 
 
 def run(*args):

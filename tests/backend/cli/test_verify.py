@@ -7,7 +7,7 @@ from pathlib import Path
 
 from backend.cli import main
 
-REPO = Path(__file__).resolve().parents[2]
+REPO = Path(__file__).resolve().parents[3]
 GOALKEEPER = str(REPO / "examples" / "goalkeeper.yaml")
 
 

@@ -10,9 +10,9 @@ from pathlib import Path
 import pytest
 
 from tests.backend.live_server import LiveServer, token_for, wait_for
-from tests.backend.test_monitoring import Watcher
+from tests.backend.monitoring.test_hub import Watcher
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 
 
 @pytest.fixture
