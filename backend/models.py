@@ -1,5 +1,5 @@
 """The database tables (SQLAlchemy 2 ORM). Migrations in migrations/versions/ must match these exactly;
-tests/backend/test_migrations.py fails when they drift apart.
+tests/backend/core/test_migrations.py fails when they drift apart.
 
 Revisions are immutable: nothing updates a revision row. What moves is a branch head
 (`branches.head_revision_id`), always by compare-and-set (crud/revisions.py).
@@ -38,7 +38,6 @@ NAMING_CONVENTION = {
 
 ROLES = ("owner", "editor", "reviewer", "viewer")
 REVIEW_STATES = ("open", "approved", "changes_requested")
-JOB_STATES = ("queued", "running", "succeeded", "failed", "cancelled")
 
 
 def utcnow() -> datetime:
@@ -214,7 +213,7 @@ class Platform(Base):
 
 class Job(Base):
     """A background job (generate, build, simulate, benchmark). `state` is free text on purpose:
-    JOB_STATES are the ones in use, and a new one (say "cancelled") needs no migration."""
+    backend.jobs.spec.JobState lists the ones in use, and a new one needs no migration."""
 
     __tablename__ = "jobs"
 

@@ -14,8 +14,8 @@ from typing import Any
 from codegen.check import check_document
 from codegen.loading import LoadError, read_structured
 from sim.document import ScenarioError
-from sim.engine import Controller, ControllerFactory
 from sim.scenario import Scenario, TeamEntry
+from sim.teams import Controller, ControllerFactory
 
 REPOSITORY = Path(__file__).resolve().parent.parent
 KINDS = ("python", "cpp")
@@ -63,11 +63,11 @@ def python_class(program) -> type:
 def cpp_class(program) -> type:
     """The compiled C++ controller class (ctypes), compiled once per model and cached."""
     try:
-        from codegen.compile import CompileError
-        from codegen.cpp_controller import load_cpp_controller
+        from codegen.targets.cpp.build import CompileError
+        from codegen.targets.cpp.controller import load_cpp_controller
     except ImportError:
         raise TargetUnavailable(
-            "the C++ controller wrapper (codegen.cpp_controller) is not available"
+            "the C++ controller wrapper (codegen.targets.cpp.controller) is not available"
         ) from None
     try:
         return load_cpp_controller(program)

@@ -2,7 +2,7 @@
 
 `RobotFleet(scenario, scenario_file)` checks the models as `controller: cpp` would (so that a run
 with `--robot-process` and one in-process fail the same way), builds each model's robot program
-once (`codegen.compile.build_program`, cached) and gives the engine a factory whose controllers
+once (`codegen.targets.cpp.build.build_program`, cached) and gives the engine a factory whose controllers
 are `RobotProcess` adapters: one OS process each (main.cpp with platform_sim.cpp), driven over
 TCP on loopback in lock step (SENSE out, ACT back), with its trace read from its monitoring
 stream (--monitor). Robots of one model in one team send each other their team messages over
@@ -28,7 +28,7 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
-from codegen.compile import CompileError, build_program
+from codegen.targets.cpp.build import CompileError, build_program
 from sim.controllers import controller_factory
 from sim.document import ScenarioError
 from sim.engine import Engine

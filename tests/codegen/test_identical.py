@@ -20,8 +20,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from codegen.check import check_document
-from codegen.compile import CompileError, build_library
-from codegen.cpp_controller import load_cpp_controller
+from codegen.targets.cpp.build import CompileError, build_library
+from codegen.targets.cpp.controller import load_cpp_controller
 from codegen.targets.python import load_controller
 from codegen.verify import compare, same, verify
 from tests.codegen.models import example_program
@@ -114,12 +114,12 @@ def test_int_helpers_follow_c():
 @settings(
     max_examples=5,
     deadline=None,
-    derandomize=True,
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
 )
 @given(st.lists(models(), min_size=5, max_size=5))
 def test_random_models_identical(docs):
-    """25 random models in all, 5 per example so that their C++ compiles run in parallel."""
+    """25 random models a run, 5 per example so that their C++ compiles run in parallel; new ones
+    each run (the same ones where CI is set: tests/conftest.py)."""
     programs = []
     for doc in docs:
         result = check_document(yaml.safe_load(yaml.safe_dump(doc)))  # through the document text
@@ -143,7 +143,7 @@ def _try_build(program) -> str | None:
 
 
 def test_int_parameter_beyond_32_bits_is_refused_and_saturates_when_set():
-    from codegen.cpp_controller import load_cpp_controller
+    from codegen.targets.cpp.controller import load_cpp_controller
     from tests.codegen.models import base
 
     doc = base()

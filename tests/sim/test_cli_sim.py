@@ -134,7 +134,7 @@ def test_fault_without_trace_option_still_saves_one(tmp_path, monkeypatch, capsy
 
 def cpp_wrapper_available() -> bool:
     try:
-        from codegen.cpp_controller import load_cpp_controller  # noqa: F401
+        from codegen.targets.cpp.controller import load_cpp_controller  # noqa: F401
     except ImportError:
         return False
     return True
@@ -151,7 +151,7 @@ def test_python_and_cpp_controllers_give_the_same_match_trace(tmp_path):
         assert result.fault is None
         traces[kind] = read_trace(result.trace_path)
         # Python controllers on the Python blackboard, C++ ones on the native kernel's.
-        assert [team.layouts is not None for team in engine._teams] == [kind == "cpp"] * 2
+        assert [team.layouts is not None for team in engine.teams] == [kind == "cpp"] * 2
     py, cpp = traces["python"], traces["cpp"]
     assert py["poses"].shape == (150, 8, 3)
     assert np.abs(np.diff(py["poses"][:, :, :2], axis=0)).sum() > 1.0  # the robots do move

@@ -7,7 +7,7 @@ import pytest
 
 from sim.controllers import controller_factory, expand_monitor, resolve_model
 from sim.document import ScenarioError
-from sim.engine import state_name
+from sim.fault import state_name
 from tests.sim.conftest import make_scenario, team
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -70,8 +70,8 @@ def test_one_class_per_model_and_team_overrides():
 
 
 def test_cpp_compile_failure_is_a_scenario_error(monkeypatch):
-    compile_module = pytest.importorskip("codegen.compile")
-    wrapper = pytest.importorskip("codegen.cpp_controller")
+    compile_module = pytest.importorskip("codegen.targets.cpp.build")
+    wrapper = pytest.importorskip("codegen.targets.cpp.controller")
 
     def fail(program):
         raise compile_module.CompileError("g++: error: out of memory")
