@@ -1,8 +1,10 @@
 """`dd-designer bench check`: how fast the checker answers, cold and after a one-processor edit.
 
-Targets (issue 2): for a 1,000-processor model a full cold check under 1 s and a re-check after
-editing one processor's code under 20 ms. The edit goes through `Checker.edit_code`, the path
-the editor's live validation takes; a re-check of the whole edited document is reported too.
+Targets (issue 14): for a 1,000-processor model a full cold check under 300 ms and a re-check
+after editing one processor's code under 10 ms, growing linearly to 5,000 processors. Cold means
+nothing parsed or elaborated before: the parse cache is cleared and the checker is new. The edit
+goes through `Checker.edit_code`, the path the editor's live validation takes; a re-check of the
+whole edited document is reported too.
 """
 
 from __future__ import annotations
@@ -79,5 +81,5 @@ def run(args) -> int:
             f"{r['processors']:>10,} {r['states']:>7,} {r['cold_check_ms']:>8.0f} ms {r['ir_ms']:>4.0f} ms"
             f" {r['edit_recheck_ms']:>11.1f} ms {r['full_recheck_ms']:>11.1f} ms"
         )
-    print("targets at 1,000 processors: cold check < 1,000 ms, edit re-check < 20 ms")
+    print("targets at 1,000 processors: cold check < 300 ms, edit re-check < 10 ms")
     return 0
