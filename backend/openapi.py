@@ -5,7 +5,7 @@ REST shapes. `python -m backend.openapi [DIR]` (`make client`) writes the browse
 into DIR (default frontend/src/client):
 - `schema.gen.ts`: every path, request and answer, and the websocket messages, by openapi-typescript
   (the version in frontend/package-lock.json) from the schema the service serves;
-- `language.gen.ts`: the name rules of codegen/names.py and the built-in functions, so that the
+- `language.gen.ts`: the name rules of codegen/model/names.py and the built-in functions, so that the
   editor refuses exactly the names the checker refuses.
 tests/frontend/test_client.py regenerates both and fails when the committed ones differ.
 """
@@ -25,10 +25,10 @@ from pydantic.json_schema import models_json_schema
 
 from backend.jobs.wire import PARAMS
 from backend.messages import MESSAGES
-from codegen import names
-from codegen.document import ModelDocument
 from codegen.lang import builtins
-from codegen.platform import Platform
+from codegen.model import names
+from codegen.model.document import ModelDocument
+from codegen.model.platform import Platform
 
 FRONTEND = Path(__file__).resolve().parent.parent / "frontend"
 CLIENT_DIR = FRONTEND / "src" / "client"
@@ -78,7 +78,7 @@ def install(app: FastAPI) -> None:
 
 
 def language_rules() -> str:
-    """`language.gen.ts`: the names a model may not use, as codegen/names.py says."""
+    """`language.gen.ts`: the names a model may not use, as codegen/model/names.py says."""
     constants = {
         "IDENTIFIER": names.IDENTIFIER.pattern,
         "KEYWORDS": sorted(names.KEYWORDS),
@@ -86,7 +86,10 @@ def language_rules() -> str:
         "RESERVED_PROCESSORS": sorted(names.RESERVED_PROCESSORS),
         "FUNCTIONS": sorted(builtins.ALL),
     }
-    lines = [HEADER, "// The name rules of codegen/names.py and the functions of codegen/lang/builtins.py.\n"]
+    lines = [
+        HEADER,
+        "// The name rules of codegen/model/names.py and the functions of codegen/lang/builtins.py.\n",
+    ]
     for name, value in constants.items():
         typed = "string" if isinstance(value, str) else "readonly string[]"
         lines.append(f"export const {name}: {typed} = {json.dumps(value)};\n")

@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from codegen.check import check_document
-from codegen.loading import LoadError, read_structured
+from codegen.model.loading import LoadError, read_structured
 from sim.document import ScenarioError
 from sim.scenario import Scenario, TeamEntry
 from sim.teams import Controller, ControllerFactory

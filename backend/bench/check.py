@@ -17,7 +17,7 @@ import time
 
 from codegen.check import Checker
 from codegen.lang.parser import parse
-from codegen.synthetic import synthetic_model
+from codegen.model.synthetic import synthetic_model
 
 SIZES = (100, 1000, 5000)
 

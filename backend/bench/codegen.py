@@ -18,7 +18,7 @@ from pathlib import Path
 import yaml
 
 from codegen.check import check_document
-from codegen.synthetic import synthetic_model
+from codegen.model.synthetic import synthetic_model
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 TARGET_US = {"python": 100.0, "cpp": 2.0}
@@ -87,8 +87,8 @@ def compile_times(program) -> dict[str, float]:
 
 def cycle_costs(program, cycles: int) -> dict[str, float]:
     from codegen.targets.cpp.controller import load_cpp_controller
+    from codegen.targets.cpp.verify import Stimulus
     from codegen.targets.python import load_controller
-    from codegen.verify import Stimulus
 
     stim = Stimulus(program, seed=1, special_rate=0.0)
     inputs = [stim.sensors() for _ in range(256)]

@@ -32,7 +32,7 @@ BIG_ROUNDS = 6  # for the 1,000-processor model (a save checks it: about a secon
 
 
 def synthetic(n: int) -> dict:
-    from codegen.synthetic import synthetic_model
+    from codegen.model.synthetic import synthetic_model
 
     return synthetic_model(n)
 

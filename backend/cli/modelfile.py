@@ -5,7 +5,7 @@ from pathlib import Path
 from typing import Any
 
 from codegen.check import CheckResult, check_document
-from codegen.loading import LoadError, read_structured
+from codegen.model.loading import LoadError, read_structured
 
 
 @dataclass

@@ -26,7 +26,7 @@ def register(subparsers) -> None:
 
 def run(args) -> int:
     from codegen.targets.cpp.build import CompileError
-    from codegen.verify import verify
+    from codegen.targets.cpp.verify import verify
 
     model = read_model(args.model)
     result = result_for(model)

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from enum import StrEnum
 
-from codegen.types import Type
+from codegen.lang.types import Type
 
 
 class RefKind(StrEnum):

@@ -8,11 +8,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from codegen.document import ProcessorKind, StateClass
 from codegen.ir.expr import Const
 from codegen.ir.stmt import Stmt
-from codegen.platform import Platform
-from codegen.types import Type
+from codegen.lang.types import Type
+from codegen.model.document import ProcessorKind, StateClass
+from codegen.model.platform import Platform
 
 
 @dataclass(frozen=True, slots=True)

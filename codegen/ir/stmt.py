@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from codegen.ir.expr import Expr, RefKind
-from codegen.types import Type
+from codegen.lang.types import Type
 
 
 @dataclass(frozen=True, slots=True)

@@ -6,7 +6,7 @@ Python and C++ compute identical doubles; the definitions are in docs/language.m
 
 from __future__ import annotations
 
-from codegen.types import BOOL, FLOAT, INT, Type
+from codegen.lang.types import BOOL, FLOAT, INT, Type
 
 # float -> float, each a C math library function of the same name (sinc and sign are defined in
 # the language documentation: sinc(0) = 1, else sin(x)/x; sign gives -1.0, 0.0 or 1.0).

@@ -12,11 +12,11 @@ from dataclasses import dataclass, field, replace
 
 from codegen import ir
 from codegen.diagnostics import Diagnostic, error
-from codegen.document import StateClass
 from codegen.ir import RefKind
 from codegen.lang import ast, builtins
-from codegen.names import CONSTANTS
-from codegen.types import BOOL, FLOAT, INT, Type
+from codegen.lang.types import BOOL, FLOAT, INT, Type
+from codegen.model.document import StateClass
+from codegen.model.names import CONSTANTS
 
 INT_MIN, INT_MAX = -(2**31), 2**31 - 1
 MAX_TRIPS = 1_000_000

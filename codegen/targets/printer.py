@@ -13,9 +13,9 @@ from contextlib import contextmanager
 
 from codegen import ir
 from codegen.ir import RefKind
-from codegen.mangle import mangle
-from codegen.names import IDENTIFIER
-from codegen.types import Type
+from codegen.lang.types import Type
+from codegen.model.names import IDENTIFIER
+from codegen.targets.mangle import mangle
 
 # The comparison operators are spelled alike in Python and C++.
 COMPARISONS = {"lt": "<", "le": "<=", "gt": ">", "ge": ">=", "eq": "==", "ne": "!="}

@@ -19,8 +19,8 @@ from codegen.check import check_document
 from codegen.targets import cpp, protocol
 from codegen.targets.cpp.build import build_library, build_program
 from codegen.targets.cpp.controller import load_cpp_controller
+from codegen.targets.cpp.verify import Stimulus, same
 from codegen.targets.python import load_controller
-from codegen.verify import Stimulus, same
 from tests.codegen.models import base, example_program, processor
 
 REPO = Path(__file__).resolve().parents[2]

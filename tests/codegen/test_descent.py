@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 
 from codegen.lang import ast, descent
 from codegen.lang.parser import parse, parse_by_grammar
-from codegen.synthetic import synthetic_model
+from codegen.model.synthetic import synthetic_model
 from tests.codegen.models import example
 from tests.codegen.test_parser import _TOKENS
 

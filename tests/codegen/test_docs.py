@@ -14,9 +14,9 @@ from hypothesis import strategies as st
 
 from codegen import ir
 from codegen.check import check_document
+from codegen.lang.types import BOOL, FLOAT, INT
 from codegen.targets.docs import diagram, latex, mathml, render
 from codegen.targets.protocol import layout as protocol_layout
-from codegen.types import BOOL, FLOAT, INT
 from tests.codegen.random_models import models as random_models
 
 REPO = Path(__file__).resolve().parents[2]

@@ -22,8 +22,8 @@ from hypothesis import strategies as st
 from codegen.check import check_document
 from codegen.targets.cpp.build import CompileError, build_library
 from codegen.targets.cpp.controller import load_cpp_controller
+from codegen.targets.cpp.verify import compare, same, verify
 from codegen.targets.python import load_controller
-from codegen.verify import compare, same, verify
 from tests.codegen.models import example_program
 from tests.codegen.random_models import models
 

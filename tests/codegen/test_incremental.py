@@ -8,7 +8,7 @@ import yaml
 
 from backend.bench.check import measure
 from codegen.check import Checker
-from codegen.synthetic import synthetic_model
+from codegen.model.synthetic import synthetic_model
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 

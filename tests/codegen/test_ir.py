@@ -6,7 +6,7 @@ import yaml
 
 from codegen import ir
 from codegen.check import check_document
-from codegen.types import FLOAT, INT
+from codegen.lang.types import FLOAT, INT
 from tests.codegen.models import base, with_code
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"

@@ -6,8 +6,8 @@ import yaml
 
 from backend.cli.modelfile import read_model, result_for
 from codegen.check import check_document
-from codegen.loading import LoadError, read_structured
-from codegen.platform import PLATFORM_DIR, load_platform_file
+from codegen.model.loading import LoadError, read_structured
+from codegen.model.platform import PLATFORM_DIR, load_platform_file
 from tests.codegen.models import base
 
 

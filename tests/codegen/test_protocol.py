@@ -18,7 +18,7 @@ import yaml
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from codegen.mangle import mangle
+from codegen.targets.mangle import mangle
 from codegen.targets.protocol import layout, render
 from codegen.targets.protocol.layout import HEADER_SIZE, cpp_members, version_of
 from tests.codegen.models import checked, example

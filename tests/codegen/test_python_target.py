@@ -9,9 +9,9 @@ import pytest
 
 from codegen import __version__, ir
 from codegen.check import check_document
+from codegen.lang.types import FLOAT, INT, Type
 from codegen.targets.python import load_controller, render
 from codegen.targets.python.printer import PythonPrinter
-from codegen.types import FLOAT, INT, Type
 from tests.codegen.models import base, example_program, processor
 
 REPO = Path(__file__).resolve().parents[2]

@@ -14,11 +14,11 @@ from pathlib import Path
 import pytest
 
 from codegen.check import check_document
-from codegen.comment import comment_lines
-from codegen.mangle import mangle, reserved
 from codegen.targets import cpp, python
+from codegen.targets.comment import comment_lines
 from codegen.targets.cpp.build import CompileError, run_compiler
-from codegen.verify import verify
+from codegen.targets.cpp.verify import verify
+from codegen.targets.mangle import mangle, reserved
 from tests.codegen.models import base
 
 HOSTILE_NAMES = [
@@ -208,7 +208,7 @@ def test_macro_list_covers_the_headers():
         text=True,
         check=True,
     ).stdout
-    from codegen.names import identifier_problem
+    from codegen.model.names import identifier_problem
 
     macros = {line.split()[1].split("(")[0] for line in out.splitlines() if line.startswith("#define")}
     usable = {m for m in macros if identifier_problem(m) is None}

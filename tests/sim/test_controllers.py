@@ -86,7 +86,7 @@ def test_cpp_compile_failure_is_a_scenario_error(monkeypatch):
 
 def test_a_team_pinned_to_another_revision_is_refused():
     from codegen.check import content_hash
-    from codegen.loading import read_structured
+    from codegen.model.loading import read_structured
 
     revision = content_hash(read_structured(ROOT / "examples" / "goalkeeper.yaml"))
     scenario, _ = make_scenario([team("blue", [[-4.0, 0.0, 0.0]], revision="0123abcd")])

@@ -17,7 +17,7 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from codegen import ir
-from codegen.document import StateClass
+from codegen.model.document import StateClass
 from codegen.targets.cpp.build import build_library
 from codegen.targets.printer import parameter_value
 from codegen.targets.python import monitor_table

@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import re
 
-from codegen.comment import comment_lines
 from codegen.targets import templates
+from codegen.targets.comment import comment_lines
 
 __all__ = ["FLAGS", "WARNINGS", "cstr", "env", "note"]
 

@@ -11,13 +11,13 @@ from __future__ import annotations
 from typing import Any
 
 from codegen import ir
-from codegen.comment import comment_lines
-from codegen.document import StateClass
-from codegen.mangle import static_names
+from codegen.model.document import StateClass
 from codegen.project import header_lines
 from codegen.targets import GeneratedFile, nest
+from codegen.targets.comment import comment_lines
 from codegen.targets.cpp.environment import cstr, env, note
 from codegen.targets.cpp.printer import CppPrinter, cpp_type, float_literal, literal, zero
+from codegen.targets.mangle import static_names
 from codegen.targets.printer import derivative_name, ident, parameter_value
 
 __all__ = ["model_files"]

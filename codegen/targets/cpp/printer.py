@@ -9,8 +9,8 @@ from __future__ import annotations
 import re
 
 from codegen import ir
+from codegen.lang.types import Type
 from codegen.targets.printer import COMPARISONS, Printer, ident
-from codegen.types import Type
 
 _QUALIFIED = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(::[A-Za-z_][A-Za-z0-9_]*)*$")
 _STD = {

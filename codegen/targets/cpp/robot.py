@@ -5,10 +5,10 @@ from __future__ import annotations
 from typing import Any
 
 from codegen import ir
-from codegen.comment import comment_lines
-from codegen.document import StateClass
+from codegen.model.document import StateClass
 from codegen.project import header_lines
 from codegen.targets import GeneratedFile
+from codegen.targets.comment import comment_lines
 from codegen.targets.cpp.environment import FLAGS, WARNINGS, cstr, env, note
 from codegen.targets.cpp.printer import cpp_type, float_literal
 from codegen.targets.printer import ident

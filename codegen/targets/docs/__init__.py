@@ -13,8 +13,8 @@ from jinja2 import Environment, select_autoescape
 from markupsafe import Markup
 
 from codegen import __version__, ir
-from codegen.document import ProcessorKind, StateClass
 from codegen.ir import Program
+from codegen.model.document import ProcessorKind, StateClass
 from codegen.project import with_header
 from codegen.targets import GeneratedFile, templates
 from codegen.targets.docs import diagram, latex, mathml

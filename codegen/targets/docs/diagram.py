@@ -13,8 +13,8 @@ from dataclasses import dataclass, field
 
 from markupsafe import Markup, escape
 
-from codegen.document import ProcessorKind
 from codegen.ir import Program
+from codegen.model.document import ProcessorKind
 
 BOX_H = 40
 ROW = 84

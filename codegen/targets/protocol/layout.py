@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from codegen.ir import Program
-from codegen.mangle import mangle
+from codegen.targets.mangle import mangle
 
 MAGIC = b"DDTP"
 # Revision of the framing itself (header, encodings); it is hashed into every version.
@@ -39,7 +39,7 @@ def cpp_members(names: list[str]) -> dict[str, str]:
     """The `dd_protocol::Message` members of the public states: `["new", "cycle", "x"]` ->
     `{"new": "_k_new", "cycle": "_k_cycle", "x": "x"}`.
 
-    The same mangling as every other target (codegen.mangle), so that the C++ program names a
+    The same mangling as every other target (codegen.targets.mangle), so that the C++ program names a
     public state alike in its state struct and in the message; names with a leading `_` belong
     to the generator, so the header members' stand-ins cannot meet a model name.
     """

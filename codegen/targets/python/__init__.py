@@ -21,11 +21,11 @@ from pathlib import Path
 from typing import Any
 
 from codegen import ir
-from codegen.comment import comment_lines
-from codegen.document import StateClass
-from codegen.mangle import static_names
+from codegen.model.document import StateClass
 from codegen.project import header_lines
 from codegen.targets import GeneratedFile, nest, templates
+from codegen.targets.comment import comment_lines
+from codegen.targets.mangle import static_names
 from codegen.targets.printer import derivative_name, ident, parameter_value
 from codegen.targets.python.printer import PythonPrinter, float_literal, literal, zero
 

@@ -8,8 +8,8 @@ Straight-line code over local variables: states, parameters and statics are loca
 from __future__ import annotations
 
 from codegen import ir
+from codegen.lang.types import Type
 from codegen.targets.printer import COMPARISONS, Printer, ident
-from codegen.types import Type
 
 _INT_WRAP = "((({}) + 0x80000000) & 0xFFFFFFFF) - 0x80000000"
 _UNARY_CALLS = {"sinc": "_sinc", "sign": "_sign", "floor": "_floor", "ceil": "_ceil", "trunc": "_trunc"}

@@ -4,7 +4,7 @@
 // Their parts are read here through small guards instead of being trusted to have that shape.
 import type { Schemas } from "../api";
 
-/** A model document as the service sends and takes it (codegen/document.py's format). */
+/** A model document as the service sends and takes it (codegen/model/document.py's format). */
 export type ModelDocument = Schemas["RevisionPublic"]["document"];
 /** A platform document (the service's copy, or the one a model carries inline). */
 export type PlatformDocument = Schemas["PlatformPublic"]["document"];

@@ -1,4 +1,4 @@
-// Edits of a model draft (codegen/document.py's format). Each returns a new document and leaves
+// Edits of a model draft (codegen/model/document.py's format). Each returns a new document and leaves
 // the one it was given as it was, so that React sees every change and a failed save keeps the draft.
 // Entries a broken document holds (a processor that is no object, a list that is none) stay as they are.
 import {
@@ -16,7 +16,7 @@ import type { Schemas } from "../api";
 import { processorKindValues, stateDeclClassValues } from "../client/schema.gen";
 import type { Scalar } from "./json";
 
-// The model format's processor kinds and the classes a model may declare (codegen/document.py),
+// The model format's processor kinds and the classes a model may declare (codegen/model/document.py),
 // from the service's schema of a well-formed document.
 export const PROCESSOR_KINDS = processorKindValues;
 export const STATE_CLASSES = stateDeclClassValues;

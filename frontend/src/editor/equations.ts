@@ -1,5 +1,5 @@
 // Highlighting of the equation language (codegen/lang/grammar.lark): a C-like stream tokenizer,
-// with the keywords and constants of codegen/names.py (client/language.gen.ts).
+// with the keywords and constants of codegen/model/names.py (client/language.gen.ts).
 import { HighlightStyle, StreamLanguage, syntaxHighlighting, type StreamParser } from "@codemirror/language";
 import { tags } from "@lezer/highlight";
 import { CONSTANTS, KEYWORDS } from "../client/language.gen";

@@ -1,4 +1,4 @@
-// Names a model may use, by the rules of codegen/names.py (client/language.gen.ts), checked here
+// Names a model may use, by the rules of codegen/model/names.py (client/language.gen.ts), checked here
 // too so that a refused name changes nothing: a letter, then letters, digits or `_`; no keyword,
 // constant, function or `__`.
 import { CONSTANTS, FUNCTIONS, IDENTIFIER, KEYWORDS, RESERVED_PROCESSORS } from "../client/language.gen";

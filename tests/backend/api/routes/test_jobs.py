@@ -24,7 +24,7 @@ from backend.jobs.limits import time_limit
 from backend.jobs.service import STOPPED
 from backend.jobs.spec import RESTARTED
 from backend.models import Job
-from codegen.synthetic import synthetic_model
+from codegen.model.synthetic import synthetic_model
 from tests.backend.conftest import example_document
 from tests.backend.live_server import LiveServer, token_for, wait_for
 

@@ -13,10 +13,10 @@ import heapq
 from collections import defaultdict
 from dataclasses import dataclass
 
+from codegen.check.rules import ARCHITECTURE, phase_key
 from codegen.diagnostics import Diagnostic, error, warning
-from codegen.document import ProcessorKind
 from codegen.ir import ScheduleEntry
-from codegen.rules import ARCHITECTURE, phase_key
+from codegen.model.document import ProcessorKind
 
 
 @dataclass(frozen=True)

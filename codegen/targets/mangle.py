@@ -1,6 +1,6 @@
 """Identifiers of a model as they appear in generated code, the same in every target.
 
-Model names are validated by `codegen.names` (a letter first, no `__`). A name that would collide
+Model names are validated by `codegen.model.names` (a letter first, no `__`). A name that would collide
 with a keyword, builtin or standard name of Python or C++ (or a C/POSIX macro) becomes `_k_NAME`;
 names that start with `_` belong to the generator, so no mangled name can meet a model name.
 """
@@ -204,7 +204,7 @@ _MEMBERS = frozenset(
 
 @cache
 def _macros() -> frozenset[str]:
-    path = Path(__file__).parent / "targets" / "cpp" / "macros.txt"
+    path = Path(__file__).parent / "cpp" / "macros.txt"
     lines = path.read_text().splitlines()
     return frozenset(line.strip() for line in lines if line.strip() and not line.startswith("#"))
 

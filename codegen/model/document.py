@@ -13,8 +13,8 @@ from typing import Annotated, Any, Literal
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, field_validator, model_validator
 
-from codegen.names import identifier_problem
-from codegen.types import Type, parse_type
+from codegen.lang.types import Type, parse_type
+from codegen.model.names import identifier_problem
 
 
 def _check_name(value: str) -> str:

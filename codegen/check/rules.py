@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from enum import StrEnum
 
-from codegen.document import ProcessorKind, StateClass
+from codegen.model.document import ProcessorKind, StateClass
 
 
 class Access(StrEnum):

@@ -6,11 +6,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from codegen.check.rules import ARCHITECTURE, Access, KindRule
+from codegen.check.symbols import Symbols
 from codegen.diagnostics import Diagnostic, error, info, warning
-from codegen.document import ModelDocument, ProcessorDecl, ProcessorKind, StateClass
 from codegen.lang.elaborate import Elaboration
-from codegen.rules import ARCHITECTURE, Access, KindRule
-from codegen.symbols import Symbols
+from codegen.model.document import ModelDocument, ProcessorDecl, ProcessorKind, StateClass
 
 PARSE_ERRORS = ("E100", "E101", "E102")
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from codegen import ir
-from codegen.document import StateClass
+from codegen.model.document import StateClass
 
 SPECIALS = (0.0, -0.0, 1e300, -1e300, 5e-324, -5e-324, math.inf, -math.inf, math.nan)
 SPECIAL_RATE = 0.02

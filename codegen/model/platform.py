@@ -13,10 +13,10 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from codegen.document import Name, PlatformName, TypeSpec
-from codegen.types import Type, parse_type
+from codegen.lang.types import Type, parse_type
+from codegen.model.document import Name, PlatformName, TypeSpec
 
-REPOSITORY = Path(__file__).resolve().parent.parent
+REPOSITORY = Path(__file__).resolve().parents[2]
 PLATFORM_DIR = REPOSITORY / "platforms"
 
 
@@ -93,7 +93,7 @@ def find_platform_file(name: str, model_dir: Path | None = None) -> Path | None:
 
 @cache
 def _load_platform_file(path: Path, mtime: float) -> Platform:
-    from codegen.loading import read_structured, validate
+    from codegen.model.loading import read_structured, validate
 
     data = read_structured(path)
     platform = validate(Platform, data, str(path))
@@ -101,6 +101,6 @@ def _load_platform_file(path: Path, mtime: float) -> Platform:
 
 
 def load_platform_file(path: Path) -> Platform:
-    """Reads and validates a platform file; raises codegen.loading.LoadError naming what is wrong."""
+    """Reads and validates a platform file; raises codegen.model.loading.LoadError naming what is wrong."""
     path = path.resolve()
     return _load_platform_file(path, path.stat().st_mtime)

@@ -18,18 +18,18 @@ from pathlib import Path
 from typing import Any
 
 from codegen import ir
-from codegen.connectivity import Wiring, processor_diagnostics, unparsed
+from codegen.check.connectivity import Wiring, processor_diagnostics, unparsed
+from codegen.check.lowering import build_program
+from codegen.check.schedule import Graph, Node
+from codegen.check.schedule import build as build_schedule
+from codegen.check.symbols import Symbols, build_symbols
 from codegen.diagnostics import Diagnostic, Severity, error, has_errors
-from codegen.document import ModelDocument, ProcessorDecl
 from codegen.lang.elaborate import Elaboration, Environment, elaborate
 from codegen.lang.parser import parse
-from codegen.loading import LoadError, validate
-from codegen.lowering import build_program
-from codegen.names import RESERVED_PROCESSORS
-from codegen.platform import Platform, find_platform_file, load_platform_file
-from codegen.schedule import Graph, Node
-from codegen.schedule import build as build_schedule
-from codegen.symbols import Symbols, build_symbols
+from codegen.model.document import ModelDocument, ProcessorDecl
+from codegen.model.loading import LoadError, validate
+from codegen.model.names import RESERVED_PROCESSORS
+from codegen.model.platform import Platform, find_platform_file, load_platform_file
 
 
 def content_hash(document: Any) -> str:

@@ -12,10 +12,10 @@ from dataclasses import dataclass
 
 from codegen import ir
 from codegen.diagnostics import Diagnostic, error
-from codegen.document import ModelDocument, StateClass
 from codegen.lang.elaborate import Environment
-from codegen.platform import Platform
-from codegen.types import BOOL, FLOAT, INT, Type, parse_type
+from codegen.lang.types import BOOL, FLOAT, INT, Type, parse_type
+from codegen.model.document import ModelDocument, StateClass
+from codegen.model.platform import Platform
 
 
 @dataclass(frozen=True)

@@ -8,9 +8,9 @@ processor; every actuator the sum of activation times target over its elementary
 from __future__ import annotations
 
 from codegen import ir
-from codegen.document import ModelDocument, ProcessorKind, StateClass
+from codegen.check.symbols import Symbols, init_const, value_type
 from codegen.lang.elaborate import Elaboration
-from codegen.symbols import Symbols, init_const, value_type
+from codegen.model.document import ModelDocument, ProcessorKind, StateClass
 
 
 def _behaviors(doc: ModelDocument, symbols: Symbols) -> tuple[dict[str, str], dict[str, str], dict[str, int]]:
