@@ -5,15 +5,20 @@ length 0), so that a point is tested against all of them in one numpy pass, and 
 near some obstacle (a box test) are tested at all.
 """
 
+from typing import cast
+
 import numpy as np
 
+from sim.arrays import Bools, Floats
 from sim.field import Obstacles
 
 SLOP = 1e-7  # m: pushed-apart bodies end this far beyond touching
 
 
 class StaticCapsules:
-    def __init__(self, obstacles: Obstacles, margin: float):
+    """Walls and posts as capsules (start a, direction e, radius), with boxes grown by a margin."""
+
+    def __init__(self, obstacles: Obstacles, margin: float) -> None:
         seg, posts = obstacles.segments, obstacles.circles
         self.a = np.concatenate([seg[:, 0:2], posts[:, 0:2]])
         self.e = np.concatenate([seg[:, 2:4] - seg[:, 0:2], np.zeros((len(posts), 2))])
@@ -32,11 +37,12 @@ class StaticCapsules:
         self.lo = np.minimum(self.a, end) - grow
         self.hi = np.maximum(self.a, end) + grow
 
-    def near(self, p: np.ndarray) -> np.ndarray:
+    def near(self, p: Floats) -> Bools:
         """Points (N, 2) within `margin` (of the constructor) plus their radius of some capsule."""
-        return ((p[:, None, :] >= self.lo) & (p[:, None, :] <= self.hi)).all(axis=2).any(axis=1)
+        inside: Bools = ((p[:, None, :] >= self.lo) & (p[:, None, :] <= self.hi)).all(axis=2).any(axis=1)
+        return inside
 
-    def push_out(self, p: np.ndarray, radius: float, touch: float = 0.0):
+    def push_out(self, p: Floats, radius: float, touch: float = 0.0) -> tuple[int, Bools]:
         """Move points p (M, 2) of circles with `radius` out of every capsule, in place.
 
         Returns (how: 0 nothing moved, 1 moved and settled, 2 moved and to be checked again;
@@ -70,7 +76,9 @@ class StaticCapsules:
         return (1 if settled else 2), touching
 
 
-def separate_pairs(p: np.ndarray, radius: float, touch: float = 0.0, pinned: np.ndarray | None = None):
+def separate_pairs(
+    p: Floats, radius: float, touch: float = 0.0, pinned: Bools | None = None
+) -> tuple[bool, Bools, Bools]:
     """Push circles of equal `radius` at p (N, 2) apart, in place.
 
     A pinned circle (one held by a wall) does not give way to an unpinned one, which then moves
@@ -83,7 +91,8 @@ def separate_pairs(p: np.ndarray, radius: float, touch: float = 0.0, pinned: np.
     d = np.hypot(dx, dy)
     np.fill_diagonal(d, np.inf)
     contact = d < 2 * radius + touch
-    touching = contact.any(axis=1)
+    # any(axis=1) of a 2-d array is an array; numpy's stubs also allow a scalar for any axis.
+    touching = cast(Bools, contact.any(axis=1))
     if pinned is None:
         pinned = np.zeros(len(p), dtype=bool)
     held = pinned | (contact & pinned[None, :]).any(axis=1)

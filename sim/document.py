@@ -9,6 +9,7 @@ from typing import TypeVar
 
 import pydantic
 import yaml
+from pydantic_core import ErrorDetails
 
 M = TypeVar("M", bound=pydantic.BaseModel)
 
@@ -16,7 +17,7 @@ M = TypeVar("M", bound=pydantic.BaseModel)
 class ScenarioError(Exception):
     """A field, scenario or platform file that cannot be used, with every problem found in it."""
 
-    def __init__(self, file: str | Path, problems: list[tuple[str, str]]):
+    def __init__(self, file: str | Path, problems: list[tuple[str, str]]) -> None:
         super().__init__(file, problems)
         self.file = str(file)
         self.problems = problems  # (location inside the document, what was expected)
@@ -29,7 +30,7 @@ class ScenarioError(Exception):
         return "\n".join(lines)
 
 
-def location(loc: tuple) -> str:
+def location(loc: tuple[str | int, ...]) -> str:
     """A pydantic error location as a document path: ("teams", 0, "robots") -> "teams[0].robots"."""
     text = ""
     for part in loc:
@@ -71,7 +72,8 @@ def validate(model: type[M], document: object, path: str | Path) -> M:
         raise ScenarioError(path, problems) from None
 
 
-def expectation(item: dict) -> str:
+def expectation(item: ErrorDetails) -> str:
+    """What a pydantic error says was expected, with the value given when it is short."""
     message = item["msg"].removeprefix("Value error, ")
     if item["type"] == "missing":
         return "required field is missing"

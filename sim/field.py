@@ -11,6 +11,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, field_validator, model_validator
 from pydantic import Field as Entry
 
+from sim.arrays import Floats
 from sim.document import ScenarioError, load
 
 FIELDS = Path(__file__).resolve().parent / "fields"
@@ -107,8 +108,8 @@ class Field(BaseModel):
 class Obstacles:
     """Static geometry: segments (S, 4) as x1, y1, x2, y2 and circles (C, 3) as x, y, r."""
 
-    segments: np.ndarray
-    circles: np.ndarray
+    segments: Floats
+    circles: Floats
 
 
 def field_path(name: str | Path, base: Path | None = None) -> Path:

@@ -6,12 +6,26 @@ are computed once per robot, not once per beam.
 """
 
 import numpy as np
+import numpy.typing as npt
+
+from sim.arrays import Floats, Ints
 
 INF = np.inf
 TWO_PI = 2.0 * np.pi
 
+# A swept contact: the fraction of the step, the unit normal (2,), which obstacle (see sweep_point).
+Hit = tuple[float, Floats, int]
 
-def cast(ox, oy, dx, dy, segments: np.ndarray, circles: np.ndarray, max_range: float) -> np.ndarray:
+
+def cast(
+    ox: npt.ArrayLike,
+    oy: npt.ArrayLike,
+    dx: npt.ArrayLike,
+    dy: npt.ArrayLike,
+    segments: Floats,
+    circles: Floats,
+    max_range: float,
+) -> Floats:
     """Distance along each ray to the first segment or circle, `max_range` when nothing is nearer.
 
     Example: a ray from (0, 0) along +x against the segment x = 2 gives 2.0.
@@ -39,14 +53,15 @@ def cast(ox, oy, dx, dy, segments: np.ndarray, circles: np.ndarray, max_range: f
     return best
 
 
-def segment_normals(segments: np.ndarray) -> np.ndarray:
+def segment_normals(segments: Floats) -> Floats:
     """Unit normals (S, 2) of segments, pointing to the left of the direction p1 -> p2."""
     e = segments[:, 2:4] - segments[:, 0:2]
     n = np.stack([-e[:, 1], e[:, 0]], axis=1)
-    return n / np.linalg.norm(n, axis=1, keepdims=True)
+    normals: Floats = n / np.linalg.norm(n, axis=1, keepdims=True)
+    return normals
 
 
-def closest_on_segments(px, py, segments: np.ndarray):
+def closest_on_segments(px: Floats, py: Floats, segments: Floats) -> tuple[Floats, Floats, Floats]:
     """For points (N,) and segments (S, 4): the closest points (N, S) as x, y and their distances."""
     ax, ay = segments[:, 0], segments[:, 1]
     ex, ey = segments[:, 2] - ax, segments[:, 3] - ay
@@ -56,7 +71,9 @@ def closest_on_segments(px, py, segments: np.ndarray):
     return cx, cy, np.hypot(px[:, None] - cx, py[:, None] - cy)
 
 
-def sweep_point(p, v, segments: np.ndarray, normals: np.ndarray, circles: np.ndarray, radius: float):
+def sweep_point(
+    p: Floats, v: Floats, segments: Floats, normals: Floats, circles: Floats, radius: float
+) -> Hit | None:
     """First contact of a circle of `radius` moving from p by v (one step) with segments or circles.
 
     Returns (fraction of the step in [0, 1], unit contact normal pointing toward the moving circle,
@@ -93,7 +110,9 @@ def sweep_point(p, v, segments: np.ndarray, normals: np.ndarray, circles: np.nda
     return None if normal is None else (best, np.asarray(normal, dtype=np.float64), which)
 
 
-def _sweep_circles(px, py, vx, vy, cx, cy, r):
+def _sweep_circles(
+    px: float, py: float, vx: float, vy: float, cx: Floats, cy: Floats, r: Floats
+) -> tuple[float, tuple[float, float], int] | None:
     wx, wy = px - cx, py - cy
     a = vx * vx + vy * vy
     b = wx * vx + wy * vy
@@ -113,7 +132,18 @@ def _sweep_circles(px, py, vx, vy, cx, cy, r):
     return float(t[i]), normal, i
 
 
-def cast_fans(ox, oy, centre, half, cos_beam, sin_beam, segments, normals, circles, max_range):
+def cast_fans(
+    ox: Floats,
+    oy: Floats,
+    centre: Floats,
+    half: float,
+    cos_beam: Floats,
+    sin_beam: Floats,
+    segments: Floats,
+    normals: Floats,
+    circles: Floats,
+    max_range: float,
+) -> Floats:
     """Distances (N, B) along fans of B beams evenly spread over [-half, half] about `centre` (N,).
 
     The same result as `cast`, but each (origin, obstacle) pair only visits the beams inside the
@@ -169,12 +199,12 @@ def cast_fans(ox, oy, centre, half, cos_beam, sin_beam, segments, normals, circl
     return out.reshape(n, beams)
 
 
-def _wrap(a):
+def _wrap(a: Floats) -> Floats:
     # Faster than the floating-point modulo, and the same within rounding: angles into [-pi, pi].
     return a - TWO_PI * np.rint(a * (1.0 / TWO_PI))
 
 
-def _beam_range(lo, hi, half, beams):
+def _beam_range(lo: Floats, hi: Floats, half: float, beams: int) -> tuple[Ints, Ints]:
     """First beam index and number of beams whose angle lies in [lo, hi] (angles from the fan centre)."""
     per_radian = (beams - 1) / (2.0 * half)
     eps = 1e-9  # in beams: a beam through a shared corner belongs to both segments
@@ -185,7 +215,7 @@ def _beam_range(lo, hi, half, beams):
     return first.astype(np.int64), count.astype(np.int64)
 
 
-def _enumerate(first, count, base):
+def _enumerate(first: Ints, count: Ints, base: Ints) -> tuple[Ints, Ints]:
     """(pair, ray) for every beam of every pair with count > 0; ray = base[pair] + beam index."""
     pairs = np.flatnonzero(count)
     c = count[pairs]

@@ -5,10 +5,12 @@ itself belongs to the compiler (codegen), the simulator implements it.
 """
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict
 
+from sim.arrays import Floats
 from sim.document import load
 from sim.noise import VisionModel
 
@@ -32,7 +34,19 @@ class SensorEntry(BaseModel):
     name: str
     type: str
     range: tuple[float, float] | None = None
-    sim: dict | None = None
+    sim: dict[str, Any] | None = None  # free-form YAML: each sensor model reads its own keys
+
+    def parameters(self) -> dict[str, Any]:
+        """The `sim:` parameters, which the simulated sensors of this kind need."""
+        if self.sim is None:
+            raise ValueError(f"platform sensor {self.name!r} has no sim: parameters")
+        return self.sim
+
+    def limits(self) -> tuple[float, float]:
+        """The `range:` of the sensor's values."""
+        if self.range is None:
+            raise ValueError(f"platform sensor {self.name!r} has no range")
+        return self.range
 
 
 class PlatformFile(BaseModel):
@@ -45,20 +59,20 @@ class PlatformFile(BaseModel):
 class RobotPlatform:
     """The body and the simulated sensor parameters of one platform."""
 
-    def __init__(self, document: PlatformFile):
+    def __init__(self, document: PlatformFile) -> None:
         self.name = document.name
         self.body = document.body
         self.sensors = {s.name: s for s in document.sensors}
-        ir = self.sensors["ir"]
-        self.ir_mounts = np.array(ir.sim["mounts"], dtype=np.float64)
-        self.ir_range = tuple(ir.range)
-        self.ir_noise = float(ir.sim.get("noise", 0.0))
-        laser = self.sensors["laser"]
+        ir, ir_sim = self.sensors["ir"], self.sensors["ir"].parameters()
+        self.ir_mounts: Floats = np.array(ir_sim["mounts"], dtype=np.float64)
+        self.ir_range = ir.limits()
+        self.ir_noise = float(ir_sim.get("noise", 0.0))
+        laser, laser_sim = self.sensors["laser"], self.sensors["laser"].parameters()
         self.laser_beams = int(laser.type.split("[")[1].rstrip("]"))
-        self.laser_fov = float(laser.sim["fov"])
-        self.laser_max = float(laser.sim["max_range"])
-        self.laser_noise = float(laser.sim.get("noise", 0.0))
-        self.laser_mount = np.array(laser.sim.get("mount", [0.0, 0.0, 0.0]), dtype=np.float64)
+        self.laser_fov = float(laser_sim["fov"])
+        self.laser_max = float(laser_sim["max_range"])
+        self.laser_noise = float(laser_sim.get("noise", 0.0))
+        self.laser_mount: Floats = np.array(laser_sim.get("mount", [0.0, 0.0, 0.0]), dtype=np.float64)
         # The vision system's parameters sit on its first report, `ball_seen`.
         vision = self.sensors.get("ball_seen")
         self.vision = VisionModel(**vision.sim) if vision is not None and vision.sim else VisionModel()

@@ -9,11 +9,15 @@ unless `native=False` (or DD_SIM_NATIVE=0): the numpy code here is the reference
 
 import ctypes
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import cast
 
 import numpy as np
+import numpy.typing as npt
 
 from sim import native as native_kernel
+from sim.arrays import Bools, Floats
 from sim.contact import StaticCapsules, separate_pairs
 from sim.field import Field
 from sim.geometry import segment_normals, sweep_point
@@ -26,6 +30,8 @@ SEPARATION_PASSES = 60  # at most, per step; a pile of robots settles in a few
 
 @dataclass(frozen=True)
 class BallPhysics:
+    """The ball's size and how it rolls and bounces."""
+
     radius: float = 0.11
     rolling_decel: float = 0.4  # m/s^2, carpet
     wall_restitution: float = 0.6  # outer walls
@@ -33,7 +39,7 @@ class BallPhysics:
     max_bounces: int = 6  # per step; more only in a corner trap, where the ball then stops
 
 
-def wrap(a):
+def wrap(a: Floats) -> Floats:
     """Angles into [-pi, pi] (faster than a floating-point modulo)."""
     return a - 2.0 * np.pi * np.rint(a * (0.5 / np.pi))
 
@@ -45,13 +51,13 @@ class World:
         self,
         field: Field,
         platform: RobotPlatform,
-        poses,
+        poses: npt.ArrayLike,
         team: list[int],
         team_names: list[str],
         dt: float = 0.02,
         ball_physics: BallPhysics = BallPhysics(),
         native: bool | None = None,
-    ):
+    ) -> None:
         self.field, self.platform, self.dt = field, platform, dt
         self.physics = ball_physics
         self.team_names = list(team_names)
@@ -88,7 +94,7 @@ class World:
         self._static_hi = hi + ball_physics.radius
         self._robot_capsules = StaticCapsules(obstacles, self.radius + 0.1)
         self._ball_capsules = StaticCapsules(obstacles, ball_physics.radius)
-        self._native = None
+        self._native: ctypes.CDLL | None = None
         if native_kernel.enabled() if native is None else native:
             self._native = native_kernel.library()
             self._native_setup()
@@ -122,13 +128,13 @@ class World:
         for name, array in self._native_static.items():  # kept alive here: the kernel has their addresses
             setattr(c, name, array.ctypes.data)
         self._config_ref = ctypes.byref(c)
-        self._bound: tuple = ()
-        self._command_address: tuple = (None, 0)
+        self._bound: tuple[Floats | Bools, ...] = ()
+        self._command_address: tuple[Floats | None, int] = (None, 0)
 
     def _bind_native(self) -> None:
         """Point the kernel at the world's present arrays (again whenever one was replaced)."""
         n = self.n
-        arrays = {
+        arrays: dict[str, tuple[Floats | Bools, type[np.generic], tuple[int, ...]]] = {
             "pose": (self.pose, np.float64, (n, 3)),
             "speed": (self.speed, np.float64, (n, 2)),
             "active": (self.active, np.bool_, (n,)),
@@ -143,7 +149,7 @@ class World:
             setattr(self._config, name, a.ctypes.data)
         self._bound = tuple(a for a, _, _ in arrays.values())
 
-    def _native_step(self, command: np.ndarray) -> None:
+    def _native_step(self, native: ctypes.CDLL, command: Floats) -> None:
         b = self._bound
         if not (
             b
@@ -163,14 +169,14 @@ class World:
                 raise ValueError(f"commands must be ({self.n}, 3), not {command.shape}")
             address = command.ctypes.data
             self._command_address = (command, address)
-        self._native.dds_step(self._config_ref, address)
+        native.dds_step(self._config_ref, address)
 
     # ----- placing things -----------------------------------------------------------------------
 
-    def place_ball(self, pos, vel=(0.0, 0.0)) -> None:
+    def place_ball(self, pos: Sequence[float], vel: Sequence[float] = (0.0, 0.0)) -> None:
         self.ball[:] = (pos[0], pos[1], vel[0], vel[1])
 
-    def place_robots(self, indices=None) -> None:
+    def place_robots(self, indices: Sequence[int] | None = None) -> None:
         """Robots back to their start poses, standing still (a restart)."""
         idx = np.arange(self.n) if indices is None else np.asarray(indices)
         self.pose[idx] = self.start_pose[idx]
@@ -178,10 +184,10 @@ class World:
 
     # ----- the step -----------------------------------------------------------------------------
 
-    def step(self, command: np.ndarray) -> None:
+    def step(self, command: Floats) -> None:
         """Advance by one cycle with commands (N, 3): u, w, kick per robot (inactive rows ignored)."""
         if self._native is not None:
-            self._native_step(command)
+            self._native_step(self._native, command)
             self.time += self.dt
             self.cycle += 1
             return
@@ -193,7 +199,7 @@ class World:
         self.time += self.dt
         self.cycle += 1
 
-    def _drive(self, command: np.ndarray) -> None:
+    def _drive(self, command: Floats) -> None:
         b, dt = self.body, self.dt
         # np.minimum/np.maximum rather than np.clip: its Python wrapper costs more than the work.
         target_u = np.minimum(np.maximum(command[:, 0], -b.max_speed), b.max_speed)
@@ -238,7 +244,7 @@ class World:
         self.pose[idx, :2] = p
         self.bumper[idx] = touching
 
-    def _kick(self, pressed: np.ndarray) -> None:
+    def _kick(self, pressed: Bools) -> None:
         rising = pressed & ~self.kick_held & self.active
         self.kick_held = pressed.copy()
         if not rising.any():
@@ -254,7 +260,7 @@ class World:
             self.ball[2:] = (b.kick_speed * math.cos(phi), b.kick_speed * math.sin(phi))
             self.touched[i] = True
 
-    def _robot_velocity(self, i: int) -> np.ndarray:
+    def _robot_velocity(self, i: int) -> Floats:
         u, phi = self.speed[i, 0], self.pose[i, 2]
         return np.array([u * math.cos(phi), u * math.sin(phi)])
 
@@ -299,7 +305,8 @@ class World:
                 break
             end = pos + move
             lo, hi = np.minimum(pos, end) - 1e-9, np.maximum(pos, end) + 1e-9
-            near = ((self._static_lo <= hi) & (self._static_hi >= lo)).all(axis=1)
+            # all(axis=1) of a 2-d array is an array; numpy's stubs also allow a scalar for any axis.
+            near = cast(Bools, ((self._static_lo <= hi) & (self._static_hi >= lo)).all(axis=1))
             ns = len(self.segments)
             seg_idx = np.flatnonzero(near[:ns])
             post_idx = np.flatnonzero(near[ns:])
@@ -334,7 +341,7 @@ class World:
         robots = self.pose[self.active, :2]
         return self._rolls_freely(self.ball[:2], self.ball[2:], robots, reach)
 
-    def _rolls_freely(self, pos, vel, robots, reach) -> bool:
+    def _rolls_freely(self, pos: Floats, vel: Floats, robots: Floats, reach: float) -> bool:
         """Nothing within reach of the ball's path in this step (the common case: one quick test)."""
         end = pos + vel * self.dt
         lo, hi = np.minimum(pos, end) - 1e-9, np.maximum(pos, end) + 1e-9
@@ -342,17 +349,18 @@ class World:
             return False
         return not len(robots) or _point_segment_distance(robots, pos, end).min() > reach + 1e-6
 
-    def _out_of_walls(self, pos: np.ndarray, rb: float) -> np.ndarray:
+    def _out_of_walls(self, pos: Floats, rb: float) -> Floats:
         """A ball pushed into a wall or post by a robot is put back on the field side."""
         p = pos.reshape(1, 2).copy()
         if self._ball_capsules.near(p)[0]:
             for _ in range(4):  # a corner may need more than one push
                 if self._ball_capsules.push_out(p, rb)[0] < 2:
                     break
-        return p[0]
+        ball: Floats = p[0]
+        return ball
 
 
-def _bounce(vel: np.ndarray, n: np.ndarray, surface: np.ndarray, restitution: float) -> np.ndarray:
+def _bounce(vel: Floats, n: Floats, surface: Floats, restitution: float) -> Floats:
     """Velocity after hitting a surface with normal n moving at `surface` velocity (no friction)."""
     rel = vel - surface
     vn = float(rel @ n)
@@ -361,9 +369,10 @@ def _bounce(vel: np.ndarray, n: np.ndarray, surface: np.ndarray, restitution: fl
     return vel - (1.0 + restitution) * vn * n
 
 
-def _point_segment_distance(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+def _point_segment_distance(points: Floats, a: Floats, b: Floats) -> Floats:
     e = b - a
     length2 = float(e @ e)
     w = points - a
     s = np.clip((w @ e) / length2, 0.0, 1.0) if length2 > 0 else np.zeros(len(points))
-    return np.hypot(w[:, 0] - s * e[0], w[:, 1] - s * e[1])
+    distance: Floats = np.hypot(w[:, 0] - s * e[0], w[:, 1] - s * e[1])
+    return distance
