@@ -6,6 +6,7 @@ the numpy reference implementation; `--seconds S` sets the simulated time.
 
 import math
 import time
+from typing import TypedDict
 
 import numpy as np
 
@@ -17,7 +18,22 @@ from sim.sensors import Sensors
 from sim.world import World
 
 
-def bench_world(seconds: float = 20.0, seed: int = 1, native: bool | None = None) -> dict:
+class WorldBench(TypedDict):
+    """What `bench_world` measured: times in microseconds per cycle."""
+
+    implementation: str  # "native" or "numpy"
+    cycles: int
+    robots: int
+    laser_beams: int
+    physics_us: float
+    sensors_us: float
+    sensor_dicts_us: float
+    total_us: float
+    wall_total_us: float
+    realtime_factor: float
+
+
+def bench_world(seconds: float = 20.0, seed: int = 1, native: bool | None = None) -> WorldBench:
     """Microseconds per 20 ms cycle for physics and for all sensors of the 4 vs 4 match.
 
     The robots follow a fixed script (curves, kicks) so that walls, robots and ball collide as
@@ -58,18 +74,18 @@ def bench_world(seconds: float = 20.0, seed: int = 1, native: bool | None = None
     wall = time.perf_counter() - wall
     per = 1e6 / cycles
     total = (physics + reading + dicts) * per
-    return {
-        "implementation": "numpy" if world._native is None else "native",
-        "cycles": cycles,
-        "robots": n,
-        "laser_beams": platform.laser_beams,
-        "physics_us": physics * per,
-        "sensors_us": reading * per,
-        "sensor_dicts_us": dicts * per,
-        "total_us": total,
-        "wall_total_us": wall * per,
-        "realtime_factor": scenario.cycle * 1e6 / total if total > 0 else math.inf,
-    }
+    return WorldBench(
+        implementation="numpy" if world._native is None else "native",
+        cycles=cycles,
+        robots=n,
+        laser_beams=platform.laser_beams,
+        physics_us=physics * per,
+        sensors_us=reading * per,
+        sensor_dicts_us=dicts * per,
+        total_us=total,
+        wall_total_us=wall * per,
+        realtime_factor=scenario.cycle * 1e6 / total if total > 0 else math.inf,
+    )
 
 
 if __name__ == "__main__":

@@ -11,19 +11,24 @@ from __future__ import annotations
 
 import math
 import statistics
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from sim.controllers import controller_factory
 from sim.document import ScenarioError, load_yaml
-from sim.engine import Engine
+from sim.engine import Engine, Metrics
 from sim.scenario import load_scenario
 
 # Two-sided 95 % quantiles of Student's t for 1 .. 30 degrees of freedom; 1.96 beyond.
 _T95 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145,
         2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048,
         2.045, 2.042]  # fmt: skip
+# A scenario document as YAML gives it (Any: the scenario schema checks it when it is run), and
+# a comparison's report, JSON that the command line reads by computed keys.
+Document = dict[str, Any]
+Report = dict[str, Any]
 
 
 @dataclass(frozen=True)
@@ -74,12 +79,13 @@ class Summary:
         half = t * self.spread / math.sqrt(n)
         return (self.mean - half, self.mean + half)
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, float | list[float]]:
+        """Mean, spread, 95 % interval ("ci95") and the values."""
         lo, hi = self.interval
         return {"mean": self.mean, "spread": self.spread, "ci95": [lo, hi], "values": list(self.values)}
 
 
-def with_system(document: dict, team: int, replaced: str, system: System) -> dict:
+def with_system(document: Document, team: int, replaced: str, system: System) -> Document:
     """The scenario document with `system` in place of the model `replaced` in team `team`."""
     doc = {**document, "teams": [dict(t) for t in document["teams"]]}
     entry = doc["teams"][team]
@@ -101,7 +107,7 @@ def compare(
     replace: str | None = None,
     seconds: float | None = None,
     progress: Callable[[int, int, str], None] | None = None,
-) -> dict:
+) -> Report:
     """Runs both systems on `seeds` seeds of the scenario and summarises the metric."""
     document = load_yaml(scenario_file)
     if not isinstance(document, dict) or not document.get("teams"):
@@ -150,7 +156,7 @@ def compare(
     }
 
 
-def _run(scenario_file: str | Path, document: dict) -> dict:
+def _run(scenario_file: str | Path, document: Mapping[str, object]) -> Metrics:
     scenario, fld = load_scenario(scenario_file, document)
     result = Engine(scenario, fld, controller_factory(scenario, scenario_file)).run()
     if result.fault is not None:

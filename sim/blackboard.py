@@ -9,9 +9,13 @@ latest values as dynamic vectors; a mate that left, or whose messages stopped ar
 """
 
 from collections import deque
-from collections.abc import Mapping
+from collections.abc import Collection, Iterable, Mapping
 
 import numpy as np
+import numpy.typing as npt
+
+# A message on its way: (arrival cycle, sender, receivers, values).
+Message = tuple[int, int, list[int], dict[str, float]]
 
 
 class _Settings:
@@ -26,7 +30,7 @@ class _Settings:
         loss: float = 0.0,
         rng: np.random.Generator | None = None,
         stale: float = 0.5,
-    ):
+    ) -> None:
         self.members = members
         self.delay = max(1, round(latency / cycle))
         self.loss = loss
@@ -34,25 +38,28 @@ class _Settings:
         self.rng = rng if rng is not None else np.random.default_rng(0)
         self.present = [True] * members
         self.names: list[str] = []  # every public state name seen, in first-seen order
+        self._open()
+
+    def _open(self) -> None:
+        """The blackboard's own state, made once the settings are in place."""
 
 
 class TeamBlackboard(_Settings):
     """The reference blackboard, in Python (any values a controller publishes)."""
 
-    def __init__(self, *settings, **named):
-        super().__init__(*settings, **named)
+    def _open(self) -> None:
         self._known: set[str] = set()
         self._others: list[list[int]] = []  # per sender, the receivers present (join/leave renew it)
         self._others_of: list[bool] = []  # the `present` the receivers were computed for
-        self._in_flight: deque = deque()  # (arrival cycle, sender, receivers, values)
-        self._undrawn: list = []  # messages sent whose losses are not drawn yet, in sending order
+        self._in_flight: deque[Message] = deque()
+        self._undrawn: list[Message] = []  # messages sent whose losses are not drawn yet, in sending order
         self._undrawn_count = 0  # their receivers, one draw each
         # Per receiver, per sender: (arrival cycle, values) of the latest message, or None.
         self._inbox: list[list[tuple[int, dict[str, float]] | None]] = [
             [None] * self.members for _ in range(self.members)
         ]
 
-    def declare(self, names) -> None:
+    def declare(self, names: Iterable[str]) -> None:
         """Public state names that exist before anything is sent (their vectors start empty)."""
         for name in names:
             if name not in self._known:
@@ -152,33 +159,33 @@ class NativeBlackboard(_Settings):
     vectors; the engine drives a team of compiled controllers through it in one call per cycle
     (`dds_team_cycle`). Public values are stored as float64 (what a compiled controller reads)."""
 
-    def __init__(self, *settings, **named):
+    def _open(self) -> None:
         from sim import native
 
-        super().__init__(*settings, **named)
         self._lib = lib = native.library()
         members = self.members
         self.index: dict[str, int] = {}  # name -> its column in the messages
-        self.address = lib.dds_board_new(members, self.delay, self.loss, self.stale_cycles)
-        if not self.address:
+        address = lib.dds_board_new(members, self.delay, self.loss, self.stale_cycles)
+        if not address:
             raise MemoryError("dds_board_new failed")
+        self.address: int = address  # 0 once freed
         self._free = lib.dds_board_free
         self._senders = np.zeros(max(1, members), dtype=np.int32)
         self._sent = np.zeros(max(1, members), dtype=np.int32)
 
-    def __del__(self):
+    def __del__(self) -> None:
         if getattr(self, "address", None):
             self._free(self.address)
-            self.address = None
+            self.address = 0
 
-    def declare(self, names) -> None:
+    def declare(self, names: Iterable[str]) -> None:
         for name in names:
             if name not in self.index:
                 self.index[name] = len(self.names)
                 self.names.append(name)
         self._lib.dds_board_names(self.address, len(self.names))
 
-    def columns(self, names) -> np.ndarray:
+    def columns(self, names: Collection[str]) -> npt.NDArray[np.int32]:
         """The message columns of `names` (declared now if new), as the int32 array the kernel takes."""
         self.declare(names)
         return np.array([self.index[name] for name in names], dtype=np.int32)

@@ -7,11 +7,13 @@ and listing its diagnostics, so that the run never starts with a broken behavior
 """
 
 import inspect
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol, TypedDict, cast, runtime_checkable
 
+from codegen import ir
 from codegen.check import check_document
+from codegen.diagnostics import Diagnostic
 from codegen.model.loading import LoadError, read_structured
 from sim.document import ScenarioError
 from sim.scenario import Scenario, TeamEntry
@@ -19,6 +21,16 @@ from sim.teams import Controller, ControllerFactory
 
 REPOSITORY = Path(__file__).resolve().parent.parent
 KINDS = ("python", "cpp")
+
+# One state of a monitor: the name of a trace element ("laser[3]"), its class and its offset.
+MonitorState = TypedDict("MonitorState", {"name": str, "class": str | None, "offset": int})
+
+
+class Monitor(TypedDict):
+    """A generated class's monitor: one entry per trace element, and its MONITOR as it is."""
+
+    states: list[MonitorState]
+    layout: list[dict[str, Any]]  # Any: codegen's monitor table (name, class, type, unit, ...)
 
 
 def resolve_model(name: str, scenario_file: str | Path | None) -> Path | None:
@@ -31,20 +43,21 @@ def resolve_model(name: str, scenario_file: str | Path | None) -> Path | None:
     return next((base / path for base in bases if (base / path).is_file()), None)
 
 
-def check_model(path: Path) -> Any:
+def check_model(path: Path) -> ir.Program:
     """The checked program (IR) of a model file, or a `ScenarioError` with its diagnostics."""
     try:
         data = read_structured(path)
     except LoadError as exc:
         raise ScenarioError(path, [_problem(d) for d in exc.diagnostics]) from None
     result = check_document(data, source=str(path), base_dir=path.resolve().parent)
-    if not result.ok:
+    program = result.program if result.ok else None
+    if program is None:
         errors = [d for d in result.diagnostics if str(d.severity) == "error"]
         raise ScenarioError(path, [_problem(d) for d in errors])
-    return result.program
+    return program
 
 
-def _problem(d) -> tuple[str, str]:
+def _problem(d: Diagnostic) -> tuple[str, str]:
     return d.where, f"{d.code}: {d.message}"
 
 
@@ -52,7 +65,8 @@ class TargetUnavailable(Exception):
     """A controller target that cannot be built here (not installed, or its compilation failed)."""
 
 
-def python_class(program) -> type:
+def python_class(program: ir.Program) -> type:
+    """The generated Python controller class of a checked model."""
     try:
         from codegen.targets.python import load_controller
     except ImportError:
@@ -60,7 +74,7 @@ def python_class(program) -> type:
     return load_controller(program)
 
 
-def cpp_class(program) -> type:
+def cpp_class(program: ir.Program) -> type:
     """The compiled C++ controller class (ctypes), compiled once per model and cached."""
     try:
         from codegen.targets.cpp.build import CompileError
@@ -75,27 +89,30 @@ def cpp_class(program) -> type:
         raise TargetUnavailable(f"the generated C++ of {program.name} did not compile: {error}") from None
 
 
-BUILDERS: dict[str, Callable[[Any], type]] = {"python": python_class, "cpp": cpp_class}
+BUILDERS: dict[str, Callable[[ir.Program], type]] = {"python": python_class, "cpp": cpp_class}
 
 
-def with_monitor(cls: type) -> type:
+def with_monitor(cls: type) -> type[Controller]:
     """The generated class with the engine's `monitor` attribute, as a subclass so that the
     per-cycle calls stay direct method calls.
 
     The monitor has one entry per element of the trace vector under "states" (an array state
     `laser` of 181 floats gives "laser[0]" .. "laser[180]"), so that a fault names the state
     by its index, and the generated MONITOR unchanged under "layout"."""
+    # The generated classes follow the Controller protocol (tests/codegen run them as such);
+    # type() and the targets' loaders cannot say so.
     if hasattr(cls, "monitor"):
-        return cls
+        return cast(type[Controller], cls)
     layout = getattr(cls, "MONITOR", None)
-    return type(cls.__name__, (cls,), {"__slots__": (), "monitor": expand_monitor(layout, cls)})
+    monitor = expand_monitor(layout, cls) if isinstance(layout, list) else layout
+    return cast(type[Controller], type(cls.__name__, (cls,), {"__slots__": (), "monitor": monitor}))
 
 
-def expand_monitor(layout, cls) -> dict | None:
-    if not isinstance(layout, list):
-        return layout
+def expand_monitor(layout: list[dict[str, Any]], cls: type) -> Monitor:
+    """The monitor of a generated class from its MONITOR (one entry per trace state, at its offset)
+    and its TRACE_SIZE."""
     ends = [entry["offset"] for entry in layout[1:]] + [getattr(cls, "TRACE_SIZE", len(layout))]
-    states = []
+    states: list[MonitorState] = []
     for entry, end in zip(layout, ends, strict=True):
         size = end - entry["offset"]
         names = [entry["name"]] if size == 1 else [f"{entry['name']}[{k}]" for k in range(size)]
@@ -106,11 +123,19 @@ def expand_monitor(layout, cls) -> dict | None:
     return {"states": states, "layout": layout}
 
 
-def instantiate(cls: type, parameters: Mapping[str, float]) -> Controller:
+@runtime_checkable
+class Tunable(Protocol):
+    """A controller whose parameters are set one by one after it is made."""
+
+    def set_param(self, name: str, value: float) -> None: ...
+
+
+def instantiate(cls: type[Controller], parameters: Mapping[str, float]) -> Controller:
     """One controller with parameter overrides: the generated class takes them as its first
     argument (`Controller({"H": 3.0})`); classes without that get `set_param` calls."""
     if not parameters:
         return cls()
+    names: Mapping[str, inspect.Parameter]
     try:
         names = inspect.signature(cls).parameters
     except (TypeError, ValueError):
@@ -119,6 +144,8 @@ def instantiate(cls: type, parameters: Mapping[str, float]) -> Controller:
         if keyword in names:
             return cls(**{keyword: dict(parameters)})
     ctrl = cls()
+    if not isinstance(ctrl, Tunable):
+        raise TypeError(f"{cls.__name__} takes no parameters (no params argument, no set_param)")
     for name, value in parameters.items():
         ctrl.set_param(name, value)
     return ctrl
@@ -131,7 +158,7 @@ def controller_factory(
     "cpp") overrides each team's `controller` entry. Models are checked and generated here, once
     per (model, kind), so that a broken one fails before the first cycle."""
     where = scenario_file or "<scenario>"
-    programs: dict[Path, Any] = {}
+    programs: dict[Path, ir.Program] = {}
     models: list[list[Path]] = []  # per team, the model file of each robot
     for t, team in enumerate(scenario.teams):
         kind = controller or team.controller
@@ -154,8 +181,8 @@ def controller_factory(
         _check_overrides(where, t, team, [programs[p] for p in paths])
         models.append(paths)
 
-    classes: dict[tuple[Path, str], type] = {}
-    plan: dict[str, list[tuple[type, dict[str, float]]]] = {}
+    classes: dict[tuple[Path, str], type[Controller]] = {}
+    plan: dict[str, list[tuple[type[Controller], dict[str, float]]]] = {}
     for t, (team, paths) in enumerate(zip(scenario.teams, models, strict=True)):
         kind = controller or team.controller
         entries = []
@@ -177,7 +204,7 @@ def controller_factory(
     return factory
 
 
-def _check_revision(where, t: int, wanted: str, path: Path, program) -> None:
+def _check_revision(where: str | Path, t: int, wanted: str, path: Path, program: ir.Program) -> None:
     """A team pinned to a revision (a prefix of the content hash) must get exactly that model."""
     if not program.revision.startswith(wanted):
         raise ScenarioError(
@@ -185,7 +212,7 @@ def _check_revision(where, t: int, wanted: str, path: Path, program) -> None:
         )
 
 
-def _check_overrides(where, t: int, team: TeamEntry, programs: list) -> None:
+def _check_overrides(where: str | Path, t: int, team: TeamEntry, programs: Sequence[ir.Program]) -> None:
     """Every override must name a parameter of at least one of the team's models."""
     known = {p.name for program in programs for p in program.parameters}
     problems = [

@@ -8,36 +8,43 @@ controllers the native kernel can run go through `sim.native_stage.NativeStage`.
 
 import math
 import time as clock
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from dataclasses import field as dataclass_field
 from math import isfinite
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
+from sim.arrays import Bools
 from sim.fault import ACTUATORS, ControllerFault, MissingActuator, actuator_fault, state_name
 from sim.field import Field
+from sim.frame import Reading, SensorFrame
 from sim.native_stage import NativeStage
 from sim.noise import generators
 from sim.platform import RobotPlatform, load_platform
 from sim.referee import GoalScored, Referee
 from sim.scenario import RobotEntry, Scenario
 from sim.sensors import Sensors
-from sim.shots import ShotResult, ShotRunner
+from sim.shots import ShotResult, ShotRunner, ShotSummary
 from sim.teams import Controller, ControllerFactory, Team, build_teams
 from sim.trace import TraceWriter
 from sim.world import World
 
 IDLE = (0.0, 0.0, 0.0)  # the command row of a robot that is not on the field
 Placement = tuple[int, int, RobotEntry]  # (team index, robot index in the team, robot entry)
+Command = tuple[float, float, float]  # u, w, kick
+# The run's metrics as JSON. Any: the service and the command line add and rewrite entries
+# (wall time, a realtime factor of None) and hand it on as the dict[str, Any] of a job's result.
+Metrics = dict[str, Any]
 
 
 @dataclass
 class RunResult:
     """What a run gives: its metrics, the shot results, where the trace went and the fault, if any."""
 
-    metrics: dict
+    metrics: Metrics
     shots: list[ShotResult] = dataclass_field(default_factory=list)
     trace_path: Path | None = None
     fault: ControllerFault | None = None
@@ -53,7 +60,7 @@ class Engine:
         controller_factory: ControllerFactory,
         platform: RobotPlatform | None = None,
         trace_path: str | Path | None = None,
-    ):
+    ) -> None:
         self.scenario, self.field = scenario, field
         self.platform = platform or load_platform()
         self.trace_path = Path(trace_path) if trace_path else None
@@ -85,12 +92,12 @@ class Engine:
         self._command = np.zeros((len(self.robots), 3))  # (u, w, kick) per robot, filled in place
         self.native = self._native_stage()
         self._finite = np.empty(self.writer.states.shape[1:], dtype=bool)
-        self._checked: tuple[bytes, np.ndarray] | None = None
+        self._checked: tuple[bytes, Bools] | None = None
         self.teams_scored = [g.defended_by for g in field.goals]
         self.shots = _shots(scenario, field, self.world, self.robots)
         self.cycle = 0
         self.fault: ControllerFault | None = None
-        self.frame = None
+        self.frame: SensorFrame | None = None  # the last cycle's readings (for viewers)
         self._wall = 0.0
 
     def _native_stage(self) -> NativeStage | None:
@@ -121,12 +128,14 @@ class Engine:
             if w.active is not self.native.active:
                 raise RuntimeError("world.active was replaced: the native stage holds its address")
             self.native.pack(frame)
-        states: list = [None] * w.n
+        states: list[Sequence[float] | None] = [None] * w.n
+        native = self.native
         try:
             readings = None  # per-robot dictionaries, only built for the teams off the kernel
             for team in self.teams:
                 if team.layouts is not None:
-                    self.native.run(team, k)
+                    assert native is not None  # _native_stage made it for the teams with layouts
+                    native.run(team, k)
                     continue
                 if readings is None:
                     readings = frame.robots(lists=True)  # lists: the controllers convert them faster
@@ -155,9 +164,11 @@ class Engine:
         self.cycle += 1
         return True
 
-    def _run_team(self, team: Team, readings: list[dict], states: list, k: int) -> None:
+    def _run_team(
+        self, team: Team, readings: list[Reading], states: list[Sequence[float] | None], k: int
+    ) -> None:
         """The generic path of a team: step, public and trace of each robot through Python."""
-        rows = []  # one numpy assignment for all commands: a row at a time costs more
+        rows: list[Command] = []  # one numpy assignment for all commands: a row at a time costs more
         active = self.world.active.tolist()
         for j in team.robots:
             if not active[j]:
@@ -168,7 +179,9 @@ class Engine:
         if rows:
             self._command[team.start : team.start + team.size] = rows
 
-    def _run_controller(self, team: Team, j: int, reading: dict, k: int):
+    def _run_controller(
+        self, team: Team, j: int, reading: Reading, k: int
+    ) -> tuple[Command, Sequence[float]]:
         """Robot `j`'s command row and trace values of cycle `k`, its public values published."""
         ctrl, board, i = self.controllers[j], team.board, j - team.start
         try:
@@ -191,10 +204,10 @@ class Engine:
             raise self._actuator_fault(team, i, k, row)
         return row, values
 
-    def _actuator_fault(self, team: Team, i: int, k: int, row) -> ControllerFault:
+    def _actuator_fault(self, team: Team, i: int, k: int, row: Sequence[float]) -> ControllerFault:
         return actuator_fault(team.name, i, k, k * self.dt, row)
 
-    def _checked_columns(self) -> np.ndarray:
+    def _checked_columns(self) -> Bools:
         """The state columns the NaN check looks at: those of the active robots (cached per `active`)."""
         key = self.world.active.tobytes()
         if self._checked is None or self._checked[0] != key:
@@ -252,11 +265,12 @@ class Engine:
             self.fault.trace_path = saved
         return result
 
-    def metrics(self) -> dict:
+    def metrics(self) -> Metrics:
+        """The run so far: simulated and wall time, score, shots and the fault, if any."""
         seconds = self.cycle * self.dt
         wall = self._wall
-        shots = self.shots.summary() if self.shots else {"total": 0, "on_target": 0, "saved": 0, "goals": 0}
-        metrics = {
+        shots = self.shots.summary() if self.shots else ShotSummary(total=0, on_target=0, saved=0, goals=0)
+        metrics: Metrics = {
             "seconds": round(seconds, 9),
             "cycles": self.cycle,
             "wall_s": wall,
@@ -271,6 +285,7 @@ class Engine:
         return metrics
 
     def save_trace(self, path: str | Path) -> Path:
+        """The trace of the cycles so far, with the scenario, the field and the outcome as meta."""
         meta = {
             "scenario": self.scenario.model_dump(mode="json", by_alias=True),
             "field": self.field.model_dump(mode="json"),

@@ -5,9 +5,19 @@ finite number stops the run with a `ControllerFault` naming team, robot, cycle a
 import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, TypedDict
 
 ACTUATORS = ("u", "w", "kick")
+
+
+class FaultPublic(TypedDict):
+    """A fault as the run's metrics and the trace's meta report it."""
+
+    team: str
+    robot: int
+    cycle: int
+    time: float
+    what: str
 
 
 class MissingActuator(Exception):
@@ -17,7 +27,9 @@ class MissingActuator(Exception):
 class ControllerFault(Exception):
     """A controller raised or produced a value that is not a finite number; the run stopped."""
 
-    def __init__(self, team: str, robot: int, cycle: int, time: float, what: str, value: Any = None):
+    def __init__(
+        self, team: str, robot: int, cycle: int, time: float, what: str, value: float | None = None
+    ) -> None:
         super().__init__(team, robot, cycle, what)
         self.team, self.robot, self.cycle, self.time, self.what, self.value = (
             team,
@@ -33,7 +45,7 @@ class ControllerFault(Exception):
         text = f"controller of {self.team} robot {self.robot} at cycle {self.cycle} (t = {self.time:.2f} s): {self.what}"
         return text if self.value is None else f"{text} = {self.value!r}"
 
-    def public(self) -> dict:
+    def public(self) -> FaultPublic:
         return {
             "team": self.team,
             "robot": self.robot,
@@ -52,6 +64,8 @@ def actuator_fault(team: str, robot: int, cycle: int, time: float, row: Sequence
 
 def state_name(monitor: Any, index: int) -> str:
     """The name of state `index` from a monitor description ({"states": [{"name": ...}, ...]}), if any."""
+    # Any: a controller's monitor is whatever JSON it describes itself with; a shape that does not
+    # fit gives the index instead (the except below).
     try:
         entry = monitor["states"][index]
         return str(entry["name"] if isinstance(entry, Mapping) else entry)

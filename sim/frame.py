@@ -6,7 +6,12 @@ generic controllers, and the flat float64 input rows of the compiled controllers
 one gather from the frame's block for a native frame). sim/sensors.py makes the frames.
 """
 
+from typing import Literal
+
 import numpy as np
+import numpy.typing as npt
+
+from sim.arrays import Floats
 
 VISION_TARGETS = ("ball", "goal_opp", "goal_own", "robot")
 # A native frame's float block (a pool row): the kernel's laser (n x beams), ir (n x n_ir) and
@@ -16,6 +21,17 @@ NATIVE_SCALARS = (
     *(f"{t}_angle" for t in VISION_TARGETS), *(f"{t}_dist" for t in VISION_TARGETS), "odo_x", "odo_y", "odo_phi"
 )  # fmt: skip
 NATIVE_FLAGS = (*(f"{t}_seen" for t in VISION_TARGETS), "bumper")
+
+# The sensors as one flat float64 row: (name, offset, size) per sensor.
+InputLayout = tuple[tuple[str, int, int], ...]
+# A sensor's values for all robots: (N,) of floats, bools or ints, (N, length) for vectors.
+SensorArray = npt.NDArray[np.float64 | np.bool_ | np.int64]
+# What a reading of one robot holds: a Python bool, int or float, or a vector (a float64 array,
+# or a list of floats when asked for lists).
+SensorValue = bool | int | float | list[float] | Floats
+Reading = dict[str, SensorValue]
+# One entry of a packing plan (see _pack_plan).
+PackStep = tuple[Literal["run"], int, int, tuple[str, ...]] | tuple[Literal["one"], str, int, int]
 
 
 class SensorFrame:
@@ -30,26 +46,29 @@ class SensorFrame:
 
     def __init__(
         self,
-        arrays: dict[str, np.ndarray] | None = None,
+        arrays: dict[str, SensorArray] | None = None,
         kinds: dict[str, type] | None = None,
         pool: "FramePool | None" = None,
         row: int = 0,
-    ):
+    ) -> None:
         if arrays is None and pool is None:
             arrays = {}
         self._arrays = arrays  # None: made from the pool's row on first use
         self.kinds = {} if kinds is None else kinds
         self._pool, self._row = pool, row
-        self._packed: dict[tuple, np.ndarray] = {}
+        self._packed: dict[tuple[InputLayout, int], Floats] = {}
 
     @property
-    def arrays(self) -> dict[str, np.ndarray]:
+    def arrays(self) -> dict[str, SensorArray]:
+        """Per sensor, the values of all robots."""
         arrays = self._arrays
         if arrays is None:
+            # __init__ has a pool whenever it has no arrays.
+            assert self._pool is not None
             arrays = self._arrays = self._pool.arrays(self._row)
         return arrays
 
-    def packed(self, layout: tuple[tuple[str, int, int], ...], width: int) -> np.ndarray:
+    def packed(self, layout: InputLayout, width: int) -> Floats:
         """`pack_into` a new (N, width) matrix, made once per layout, width and frame."""
         key = (layout, width)
         out = self._packed.get(key)
@@ -62,7 +81,7 @@ class SensorFrame:
             self.pack_into(layout, out)
         return out
 
-    def pack_into(self, layout: tuple[tuple[str, int, int], ...], out: np.ndarray) -> None:
+    def pack_into(self, layout: InputLayout, out: Floats) -> None:
         """Write all robots' readings into `out`, a C-contiguous float64 matrix (N, width): sensor
         `name` in columns offset .. offset + size of each row (a vector cut or padded with zeros
         to size, bools as 0/1), every other column zero. The engine's fast path packs into the
@@ -75,9 +94,9 @@ class SensorFrame:
             return
         out.fill(0.0)
         arrays = self.arrays
-        for kind, *item in _pack_plan(layout):
-            if kind == "run":  # scalar sensors in consecutive columns: one copy for all of them
-                start, stop, names = item
+        for step in _pack_plan(layout):
+            if step[0] == "run":  # scalar sensors in consecutive columns: one copy for all of them
+                _, start, stop, names = step
                 group = [arrays[name] for name in names]
                 if all(values.ndim == 1 for values in group):
                     out[:, start:stop].T[:] = np.array(group, dtype=np.float64)
@@ -85,17 +104,20 @@ class SensorFrame:
                 for k, name in enumerate(names):
                     _pack_one(out, arrays[name], start + k, 1)
             else:
-                name, offset, size = item
+                _, name, offset, size = step
                 _pack_one(out, arrays[name], offset, size)
 
-    def robot(self, i: int) -> dict:
+    def robot(self, i: int) -> Reading:
+        """The readings of robot `i`: float64 arrays, Python bools, ints and floats."""
         return {name: self._value(name, i) for name in self.arrays}
 
-    def _value(self, name: str, i: int):
+    def _value(self, name: str, i: int) -> SensorValue:
         value = self.arrays[name][i]
-        return value if self.kinds[name] is np.ndarray else self.kinds[name](value)
+        kind = self.kinds[name]  # np.ndarray (a vector, kept as it is), bool, int or float
+        converted: SensorValue = value if kind is np.ndarray else kind(value)
+        return converted
 
-    def robots(self, lists: bool = False) -> list[dict]:
+    def robots(self, lists: bool = False) -> list[Reading]:
         """One dictionary per robot: float64 arrays (lists of floats with `lists`), Python bools,
         ints and floats. The engine takes lists: the controllers convert them element by element,
         and a Python float converts several times faster than a numpy scalar."""
@@ -111,11 +133,11 @@ class BlockPlaces:
     one robot to the next, step from one element to the next, elements per robot), and the index
     of a zero; with the gather index of each input layout packed so far."""
 
-    def __init__(self, n: int, places: dict[str, tuple[int, int, int, int]], zero: int):
+    def __init__(self, n: int, places: dict[str, tuple[int, int, int, int]], zero: int) -> None:
         self.n, self.places, self.zero = n, places, zero
-        self._gathers: dict[tuple, np.ndarray] = {}
+        self._gathers: dict[tuple[InputLayout, tuple[int, ...]], npt.NDArray[np.intp]] = {}
 
-    def gather(self, layout: tuple[tuple[str, int, int], ...], shape: tuple[int, ...]) -> np.ndarray:
+    def gather(self, layout: InputLayout, shape: tuple[int, ...]) -> npt.NDArray[np.intp]:
         """Indices into the block shaped as the packed matrix: `block.take(index)` packs a frame."""
         key = (layout, shape)
         index = self._gathers.get(key)
@@ -123,7 +145,7 @@ class BlockPlaces:
             index = self._gathers[key] = self._index(layout, shape)
         return index
 
-    def _index(self, layout: tuple[tuple[str, int, int], ...], shape: tuple[int, ...]) -> np.ndarray:
+    def _index(self, layout: InputLayout, shape: tuple[int, ...]) -> npt.NDArray[np.intp]:
         if len(shape) != 2 or shape[0] != self.n:
             raise ValueError(
                 f"the readings of {self.n} robots are packed into a matrix ({self.n}, width), not {shape}"
@@ -151,11 +173,11 @@ class FramePool:
         self,
         places: BlockPlaces,
         names: list[str],
-        robot_id: np.ndarray,
+        robot_id: npt.NDArray[np.int64],
         beams: int,
         n_ir: int,
         rows: int = 64,
-    ):
+    ) -> None:
         n = places.n
         floats = n * (beams + n_ir)  # the laser and ir ranges come first
         scalars, flags = len(NATIVE_SCALARS), len(NATIVE_FLAGS)
@@ -165,7 +187,8 @@ class FramePool:
         block[:, -1] = 0.0
         bits = np.empty((rows, flags, n), dtype=bool)
         values = block[:, floats : floats + scalars * n].reshape(rows, scalars, n)
-        columns = {
+        # Per sensor, its values of every row: an array with the rows first, or a list of rows.
+        columns: dict[str, SensorArray | list[SensorArray]] = {
             "laser": block[:, : n * beams].reshape(rows, n, beams),
             "ir": block[:, n * beams : floats].reshape(rows, n, n_ir),
             **{name: values[:, k] for k, name in enumerate(NATIVE_SCALARS)},
@@ -189,40 +212,45 @@ class FramePool:
             )
         )
 
-    def arrays(self, row: int) -> dict[str, np.ndarray]:
+    def arrays(self, row: int) -> dict[str, SensorArray]:
         """The `SensorFrame.arrays` of row `row`."""
         return {name: column[row] for name, column in self._columns.items()}
 
 
-_PACK_PLANS: dict[tuple, list[tuple]] = {}
+_PACK_PLANS: dict[InputLayout, list[PackStep]] = {}
 
 
-def _pack_plan(layout: tuple[tuple[str, int, int], ...]) -> list[tuple]:
+def _pack_plan(layout: InputLayout) -> list[PackStep]:
     """The layout as ("run", start, stop, names) for each run of two or more size-1 entries in
     consecutive columns, and ("one", name, offset, size) for the other entries."""
     plan = _PACK_PLANS.get(layout)
     if plan is None:
-        runs: list[list] = []
+        plan = _PACK_PLANS[layout] = []
+        run: list[str] = []  # the size-1 entries of the present run, from column `start` on
+        start = 0
         for name, offset, size in layout:
-            if size == 1 and runs and runs[-1][0] == "run" and runs[-1][2] == offset:
-                runs[-1][2] = offset + 1
-                runs[-1][3].append(name)
-            elif size == 1:
-                runs.append(["run", offset, offset + 1, [name]])
+            if size == 1 and run and start + len(run) == offset:
+                run.append(name)
+                continue
+            _end_run(plan, run, start)
+            if size == 1:
+                run, start = [name], offset
             else:
-                runs.append(["one", name, offset, size])
-        plan = _PACK_PLANS[layout] = [
-            ("one", r[3][0], r[1], 1)
-            if r[0] == "run" and len(r[3]) == 1
-            else (*r[:3], tuple(r[3]))
-            if r[0] == "run"
-            else tuple(r)
-            for r in runs
-        ]
+                run = []
+                plan.append(("one", name, offset, size))
+        _end_run(plan, run, start)
     return plan
 
 
-def _pack_one(out: np.ndarray, values: np.ndarray, offset: int, size: int) -> None:
+def _end_run(plan: list[PackStep], run: list[str], start: int) -> None:
+    """The run of size-1 entries from column `start` on as the next step of `plan`, if any."""
+    if len(run) == 1:
+        plan.append(("one", run[0], start, 1))
+    elif run:
+        plan.append(("run", start, start + len(run), tuple(run)))
+
+
+def _pack_one(out: Floats, values: SensorArray, offset: int, size: int) -> None:
     shape = values.shape
     if len(shape) == 2 and shape[1] == size:
         out[:, offset : offset + size] = values

@@ -8,11 +8,14 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
 from sim import native
+from sim.arrays import Bools, Floats
+from sim.blackboard import NativeBlackboard
 from sim.fault import ControllerFault
-from sim.frame import SensorFrame
-from sim.teams import NativeController, Team
+from sim.frame import InputLayout, SensorFrame
+from sim.teams import Controller, Team, is_native
 
 # (team, robot in the team, cycle, its command row) -> the fault to raise
 ActuatorFault = Callable[[Team, int, int, list[float]], ControllerFault]
@@ -27,8 +30,8 @@ class NativeTeam:
     members: int  # the TeamMember array
     active: int  # the active flag of the team's first robot
     commands: int  # the command row (u, w, kick) of the team's first robot
-    member_array: ctypes.Array
-    names: list[np.ndarray]  # per robot, the blackboard columns of its public values
+    member_array: ctypes.Array[native.TeamMember]
+    names: list[npt.NDArray[np.int32]]  # per robot, the blackboard columns of its public values
 
 
 class NativeStage:
@@ -39,35 +42,38 @@ class NativeStage:
     def __init__(
         self,
         teams: Sequence[Team],
-        controllers: Sequence[NativeController],
-        states: np.ndarray,
-        commands: np.ndarray,
-        active: np.ndarray,
+        controllers: Sequence[Controller],
+        states: Floats,
+        commands: Floats,
+        active: Bools,
         actuator_fault: ActuatorFault,
-    ):
+    ) -> None:
         self._lib = native.library()
         self._states, self._commands, self.active = states, commands, active
         self._actuator_fault = actuator_fault
-        shapes = dict.fromkeys(f for team in teams for f in team.layouts)
+        shapes = dict.fromkeys(f for team in teams for f in _on_kernel(team)[0])
         self.buffers = {(layout, width): np.zeros((len(active), width)) for layout, width in shapes}
         self._teams = {team.index: self._native_team(team, controllers) for team in teams}
         self._trace_stride = states.strides[0]
 
-    def _native_team(self, team: Team, controllers: Sequence[NativeController]) -> NativeTeam:
+    def _native_team(self, team: Team, controllers: Sequence[Controller]) -> NativeTeam:
         states, commands, active = self._states, self._commands, self.active
+        layouts, board = _on_kernel(team)
         members = (native.TeamMember * team.size)()
         names = []
         for m, j in enumerate(team.robots):
             ctrl = controllers[j]
-            names.append(team.board.columns(ctrl.PUBLIC))
+            if not is_native(ctrl):
+                raise ValueError(f"robot {m} of team {team.name} has no compiled controller")
+            names.append(board.columns(ctrl.PUBLIC))
             fields = ctrl.native_member()
-            fields["inputs"] = self._row_address(self.buffers[team.layouts[m]], j)
+            fields["inputs"] = self._row_address(self.buffers[layouts[m]], j)
             fields["trace"] = states.ctypes.data + j * states.strides[1]
             fields["names"] = names[-1].ctypes.data
             for name, value in fields.items():
                 setattr(members[m], name, value)
         return NativeTeam(
-            board=team.board.address,
+            board=board.address,
             members=ctypes.addressof(members),
             active=self._row_address(active, team.start),
             commands=self._row_address(commands, team.start),
@@ -76,7 +82,7 @@ class NativeStage:
         )
 
     @staticmethod
-    def _row_address(array: np.ndarray, row: int) -> int:
+    def _row_address(array: npt.NDArray[np.generic], row: int) -> int:
         return array.ctypes.data + row * array.strides[0]
 
     def pack(self, frame: SensorFrame) -> None:
@@ -92,3 +98,10 @@ class NativeStage:
         )
         if bad >= 0:
             raise self._actuator_fault(team, bad, cycle, self._commands[team.start + bad].tolist())
+
+
+def _on_kernel(team: Team) -> tuple[list[tuple[InputLayout, int]], NativeBlackboard]:
+    """The input layouts and the blackboard of a team the kernel runs (build_teams made them)."""
+    if team.layouts is None or not isinstance(team.board, NativeBlackboard):
+        raise ValueError(f"team {team.name} is not on the native kernel")
+    return team.layouts, team.board

@@ -22,6 +22,9 @@ class BallStuck:
     time: float
 
 
+Event = GoalScored | BallStuck  # what the referee reports after a step
+
+
 def ball_in_goal(goal: Goal, x: float, y: float, ball_radius: float) -> bool:
     """The ball is a goal when it is wholly behind the goal line, between the posts, inside the box."""
     behind = goal.outward * (x - goal.line_x)
@@ -33,7 +36,7 @@ class Referee:
 
     def __init__(
         self, world: World, stuck_seconds: float = 3.0, stuck_distance: float = 0.05, near: float = 0.5
-    ):
+    ) -> None:
         self.world = world
         self.stuck_seconds, self.stuck_distance, self.near = stuck_seconds, stuck_distance, near
         field = world.field
@@ -41,7 +44,7 @@ class Referee:
         self.score = {g.defended_by: 0 for g in field.goals}
         self._rest_from = (world.ball[0], world.ball[1], world.time)
 
-    def observe(self) -> GoalScored | BallStuck | None:
+    def observe(self) -> Event | None:
         """The event of the last step, if any; a goal is counted in `score` here."""
         w = self.world
         x, y = float(w.ball[0]), float(w.ball[1])
@@ -61,7 +64,7 @@ class Referee:
             return BallStuck((float(points[k, 0]), float(points[k, 1])), w.time)
         return None
 
-    def restart(self, event: GoalScored | BallStuck) -> None:
+    def restart(self, event: Event) -> None:
         """After a goal: ball at the centre, robots at their start poses. A stuck ball: to the point."""
         w = self.world
         if isinstance(event, GoalScored):

@@ -20,20 +20,24 @@ message of which cycle each robot takes: exactly what the in-process blackboard 
 from __future__ import annotations
 
 import contextlib
+import io
 import random
 import socket
 import struct
 import subprocess
 import tempfile
+from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol, runtime_checkable
 
+from codegen import ir
 from codegen.targets.cpp.build import CompileError, build_program
 from sim.controllers import controller_factory
 from sim.document import ScenarioError
 from sim.engine import Engine
 from sim.field import Field
 from sim.scenario import Scenario, TeamEntry
+from sim.teams import Controller
 
 TIMEOUT = 20.0  # seconds for any answer of a robot program (a compile runs before, not during)
 # How long a robot program waits for a mate's message the simulator named. It was sent before the
@@ -42,10 +46,28 @@ LOCKSTEP_WAIT = 10.0
 _FRAME_HEAD = struct.Struct("<4sIII")
 
 
+@runtime_checkable
+class CompiledController(Controller, Protocol):
+    """A ctypes controller (codegen.targets.cpp.controller): its model's program and interface."""
+
+    _program: ir.Program
+    SENSORS: tuple[str, ...]
+    ACTUATORS: tuple[str, ...]
+    PUBLIC: tuple[str, ...]
+    TRACE_SIZE: int
+
+
+def _compiled(reference: Controller) -> CompiledController:
+    """`reference` as the compiled controller that `controller: cpp` gives."""
+    if not isinstance(reference, CompiledController):
+        raise TypeError(f"{type(reference).__name__} is not a compiled (C++) controller")
+    return reference
+
+
 class RobotProcessError(Exception):
     """A robot program died or broke the protocol; names the robot, the cycle and its stderr."""
 
-    def __init__(self, robot: str, cycle: int | None, what: str, stderr: str = ""):
+    def __init__(self, robot: str, cycle: int | None, what: str, stderr: str = "") -> None:
         at = f" at cycle {cycle}" if cycle is not None else ""
         tail = f"\n--- its stderr (last lines) ---\n{stderr}" if stderr.strip() else ""
         super().__init__(f"robot program of {robot}{at}: {what}{tail}")
@@ -80,17 +102,24 @@ def _listener() -> socket.socket:
 class RobotProcess:
     """One robot program behind the engine's `Controller` seam."""
 
-    def __init__(self, fleet: RobotFleet, name: str, team: int, index: int, reference: Any, argv: list[str]):
+    def __init__(
+        self,
+        fleet: RobotFleet,
+        name: str,
+        team: int,
+        index: int,
+        reference: CompiledController,
+        argv: list[str],
+    ) -> None:
         self.fleet, self.name, self.team, self.index = fleet, name, team, index
-        cls = type(reference)
         self.monitor = reference.monitor
-        self.program = cls._program
-        self.sensors = cls.SENSORS
-        self.actuators = cls.ACTUATORS
-        self.width = cls.TRACE_SIZE
+        self.program = reference._program
+        self.sensors = reference.SENSORS
+        self.actuators = reference.ACTUATORS
+        self.width = reference.TRACE_SIZE
         spans = {s.name: (s.offset, s.type.size) for s in self.program.trace_layout()}
-        self._public = [(n, spans[n][0]) for n in cls.PUBLIC]
-        self._values = reference.trace()  # the reset state, until the first frame
+        self._public = [(n, spans[n][0]) for n in reference.PUBLIC]
+        self._values = list(reference.trace())  # the reset state, until the first frame
         self._reset_pending = False
         self._sim, self._mon = _listener(), _listener()
         self._stderr = tempfile.TemporaryFile()  # noqa: SIM115 (closed in close())
@@ -100,9 +129,9 @@ class RobotProcess:
             argv, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=self._stderr
         )
         self._link: socket.socket | None = None
-        self._reader = None
+        self._reader: io.BufferedReader | None = None
         self._monitor_link: socket.socket | None = None
-        self._monitor_reader = None
+        self._monitor_reader: io.BufferedReader | None = None
 
     # --- the link -----------------------------------------------------------------------------
 
@@ -135,6 +164,8 @@ class RobotProcess:
         raise self._error(None, f"did not {what} within {TIMEOUT:.0f} s")
 
     def _line(self, cycle: int | None) -> str:
+        if self._reader is None:
+            raise self._error(cycle, "is not connected")
         try:
             line = self._reader.readline()
         except OSError as exc:
@@ -151,6 +182,7 @@ class RobotProcess:
         return f"exited with {code}"
 
     def stderr_tail(self, lines: int = 15) -> str:
+        """The last lines the robot program wrote to stderr."""
         self._stderr.seek(0)
         text = self._stderr.read().decode(errors="replace")
         return "\n".join(text.splitlines()[-lines:])
@@ -163,7 +195,10 @@ class RobotProcess:
     def reset(self) -> None:
         self._reset_pending = True  # sent with the next SENSE, as the next step sees it in-process
 
-    def step(self, sensors, mates) -> dict[str, float]:
+    def step(
+        self, sensors: Mapping[str, Any], mates: Mapping[str, Sequence[float]] | None
+    ) -> dict[str, float]:
+        """One lock step: this cycle's mates and readings out (SENSE), the actuators back (ACT)."""
         k = self.fleet.cycle
         parts = []
         if self._reset_pending:
@@ -177,6 +212,8 @@ class RobotProcess:
             value = sensors[name]
             values.append(_text(value))
         parts.append(f"SENSE {k} {' '.join(values)}\n")
+        if self._link is None:
+            raise self._error(k, "is not connected")
         try:
             self._link.sendall("".join(parts).encode())
         except OSError as exc:
@@ -189,6 +226,8 @@ class RobotProcess:
 
     def _read_frame(self, k: int) -> None:
         size = 16 + 8 * self.width
+        if self._monitor_reader is None:
+            raise self._error(k, "has no monitoring stream")
         try:
             frame = self._monitor_reader.read(size)
         except OSError as exc:
@@ -233,9 +272,9 @@ class RobotProcess:
                 f.close()
 
 
-def _text(value) -> str:
+def _text(value: float | Iterable[Any]) -> str:
     """A sensor value as SENSE numbers, arrays row-major; repr is exact through strtod."""
-    if hasattr(value, "__len__"):  # lists, tuples, numpy arrays
+    if isinstance(value, Iterable):  # lists, tuples, numpy arrays
         return " ".join(_text(v) for v in value)
     return repr(float(value))
 
@@ -243,7 +282,7 @@ def _text(value) -> str:
 class RobotFleet:
     """The robot programs of a scenario; `factory` is the engine's controller factory."""
 
-    def __init__(self, scenario: Scenario, scenario_file: str | Path | None = None):
+    def __init__(self, scenario: Scenario, scenario_file: str | Path | None = None) -> None:
         self.scenario = scenario
         self.where = scenario_file or "<scenario>"
         # The ctypes controllers check the models exactly like `controller: cpp` and give each
@@ -256,7 +295,7 @@ class RobotFleet:
         self._executables: dict[str, Path] = {}  # by model revision: each built once
         # The program of every robot, by (team index, robot index).
         self._programs = {
-            (t, i): type(self._reference(entry, i))._program
+            (t, i): _compiled(self._reference(entry, i))._program
             for t, entry in enumerate(scenario.teams)
             for i, _ in enumerate(entry.robots)
         }
@@ -264,7 +303,13 @@ class RobotFleet:
 
     @property
     def cycle(self) -> int:
-        return self._engine.cycle
+        """The engine's present cycle."""
+        return self._running().cycle
+
+    def _running(self) -> Engine:
+        if self._engine is None:
+            raise RuntimeError("the fleet has no engine yet (RobotFleet.engine makes it)")
+        return self._engine
 
     def engine(self, field: Field, trace_path: str | Path | None = None) -> Engine:
         """The scenario's engine with every robot in its own process, all connected."""
@@ -275,9 +320,10 @@ class RobotFleet:
         return engine
 
     def factory(self, team: TeamEntry, index: int) -> RobotProcess:
+        """Robot `index` of `team` as a robot process (the engine's controller factory)."""
         t = self.scenario.teams.index(team)
-        reference = self._reference(team, index)
-        program = type(reference)._program
+        reference = _compiled(self._reference(team, index))
+        program = reference._program
         try:
             exe = self._executables.get(program.revision) or build_program(program).path
         except CompileError as error:
@@ -303,13 +349,13 @@ class RobotFleet:
         self._by_slot[t, index] = robot
         return robot
 
-    def mates_line(self, t: int, index: int, program) -> str:
+    def mates_line(self, t: int, index: int, program: ir.Program) -> str:
         """Which mate's message of which cycle robot `index` takes now: the blackboard's choice
         (`TeamBlackboard.mates`), restricted to the mates that speak its protocol."""
         if not program.public:
             return ""
-        board = self._engine.blackboards[t]
-        k = self._engine.cycle
+        engine = self._running()
+        board, k = engine.blackboards[t], engine.cycle
         pairs = []
         for sender, sent, _ in board.heard(index, k):
             robot = self._by_slot.get((t, sender))
@@ -323,7 +369,9 @@ class RobotFleet:
         self.robots.clear()
 
 
-def _check_protocols(scenario: Scenario, where, programs: dict) -> None:
+def _check_protocols(
+    scenario: Scenario, where: str | Path, programs: dict[tuple[int, int], ir.Program]
+) -> None:
     """Robots of a team exchange messages only with robots of their own model (the protocol is
     per model); the in-process blackboard would also hand a robot the values of a mate of
     another model that has a public state of the same name, which a robot program cannot get."""

@@ -6,6 +6,7 @@ the field inside it and what was expected. Models are only referenced by path he
 the repository root); the engine receives controllers from a factory.
 """
 
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Literal
 
@@ -67,7 +68,8 @@ class ShotSuite(Strict):
 
     @model_validator(mode="before")
     @classmethod
-    def plain_list(cls, value):
+    def plain_list(cls, value: object) -> object:
+        """A plain list of shots as a suite with the defaults."""
         return {"list": value} if isinstance(value, list) else value
 
 
@@ -99,7 +101,7 @@ class Scenario(Strict):
         return sum(len(t.robots) for t in self.teams)
 
 
-def load_scenario(path: str | Path, overrides: dict | None = None) -> tuple[Scenario, Field]:
+def load_scenario(path: str | Path, overrides: Mapping[str, object] | None = None) -> tuple[Scenario, Field]:
     """A scenario file checked against the schema and against its field (team and goal names).
 
     `overrides` replace top-level entries before checking (the command line's --seconds, --seed).

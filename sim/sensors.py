@@ -12,12 +12,24 @@ DD_SIM_NATIVE=0).
 """
 
 import ctypes
+from collections.abc import Sequence
+from typing import cast
 
 import numpy as np
 
+from sim import geometry
 from sim import native as native_kernel
-from sim.frame import NATIVE_FLAGS, NATIVE_SCALARS, VISION_TARGETS, BlockPlaces, FramePool, SensorFrame
-from sim.geometry import cast, cast_fans
+from sim.arrays import Bools, Floats
+from sim.frame import (
+    NATIVE_FLAGS,
+    NATIVE_SCALARS,
+    VISION_TARGETS,
+    BlockPlaces,
+    FramePool,
+    Reading,
+    SensorArray,
+    SensorFrame,
+)
 from sim.noise import GaussianTable, OdometryModel, VisionModel
 from sim.world import World, wrap
 
@@ -38,7 +50,7 @@ class Sensors:
         vision: VisionModel | None = None,
         odometry: OdometryModel = OdometryModel(),
         native: bool | None = None,
-    ):
+    ) -> None:
         platform = world.platform
         vision = vision or getattr(platform, "vision", None) or VisionModel()
         unknown = sorted(set(platform.sensors) - IMPLEMENTED)
@@ -75,11 +87,11 @@ class Sensors:
         if rng is not None:
             self.gauss = GaussianTable(rng)
             self._odo_scale = rng.normal(0.0, odometry.scale_error, n)
-        self._kernel = None
+        self._kernel: ctypes.CDLL | None = None
         if native_kernel.enabled() if native is None else native:
             self._kernel = native_kernel.library()
             self._config = self._native_config()
-            self._bound: tuple = ()
+            self._bound: tuple[Floats | Bools, ...] = ()
             self._uniform = np.empty((n, len(VISION_TARGETS)))
             self._uniform_address = self._uniform.ctypes.data
             self._noise_size = n * (p.laser_beams + len(p.ir_mounts) + 11)
@@ -91,7 +103,7 @@ class Sensors:
             self._places = self._block_places()
             self._pool, self._pool_row = self._new_pool(), 0
 
-    def reset_odometry(self, indices=None) -> None:
+    def reset_odometry(self, indices: Sequence[int] | None = None) -> None:
         """Odometry starts again at the robots' present poses (after a restart or when joining)."""
         idx = slice(None) if indices is None else np.asarray(indices)
         self._odo_start[idx] = self.world.pose[idx]
@@ -102,16 +114,19 @@ class Sensors:
         np.sin(self._odo_start[:, 2], out=self._odo_sin)
 
     def read(self) -> SensorFrame:
+        """The readings of every robot in the world as it is now (noise drawn if there is a generator)."""
         if self._kernel is not None:
             return self._read_native()
         w, p = self.world, self.world.platform
-        out: dict[str, np.ndarray] = {}
-        noise = None
+        out: dict[str, SensorArray] = {}
+        noise = uniform = None
         if self.rng is not None:
-            # All Gaussian noise of the cycle in one window: laser, infrared, vision (8), odometry (3).
+            # All Gaussian noise of the cycle in one window: laser, infrared, vision (8), odometry (3);
+            # then the vision's dropouts (the native path draws both in the same order).
             noise = self.gauss.normal(1.0, (w.n, p.laser_beams + len(p.ir_mounts) + 11))
+            uniform = self.rng.random((w.n, len(VISION_TARGETS)))
         out["laser"], out["ir"] = self._ranges(noise)
-        self._vision(out, None if noise is None else noise[:, -11:-3])
+        self._vision(out, None if noise is None else noise[:, -11:-3], uniform)
         self._odometry(out, None if noise is None else noise[:, -3:])
         out["bumper"] = w.bumper.copy()
         out["robot_id"] = self.robot_id
@@ -213,7 +228,7 @@ class Sensors:
         self._bound = (w.pose, w.active, w.ball)
         self._config_ref = ctypes.byref(c)
 
-    def _circles(self) -> np.ndarray:
+    def _circles(self) -> Floats:
         """Posts, active robots and the ball as circles (x, y, r)."""
         w, buf = self.world, self._circle_buffer
         posts = len(w.posts)
@@ -221,15 +236,16 @@ class Sensors:
         buf[-1, :2] = w.ball[:2]
         if w.active.all():
             return buf
-        return buf[np.concatenate([np.ones(posts, bool), w.active, [True]])]
+        present: Floats = buf[np.concatenate([np.ones(posts, bool), w.active, [True]])]
+        return present
 
-    def _ranges(self, noise: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+    def _ranges(self, noise: Floats | None) -> tuple[Floats, Floats]:
         w, p = self.world, self.world.platform
         x, y = w.pose[:, 0:1], w.pose[:, 1:2]
         c, s = np.cos(w.pose[:, 2:3]), np.sin(w.pose[:, 2:3])
         circles = self._circles()
         mx, my = p.laser_mount[0], p.laser_mount[1]
-        laser = cast_fans(
+        laser = geometry.cast_fans(
             (x + c * mx - s * my)[:, 0],
             (y + s * mx + c * my)[:, 0],
             w.pose[:, 2] + p.laser_mount[2],
@@ -242,7 +258,7 @@ class Sensors:
             p.laser_max,
         )
         m = p.ir_mounts
-        ir = cast(
+        ir = geometry.cast(
             x + c * m[:, 0] - s * m[:, 1],
             y + s * m[:, 0] + c * m[:, 1],
             c * self._ir_cos - s * self._ir_sin,
@@ -265,7 +281,9 @@ class Sensors:
             ir[~w.active] = p.ir_range[1]
         return laser, ir
 
-    def _vision(self, out: dict, noise: np.ndarray | None) -> None:
+    def _vision(self, out: dict[str, SensorArray], noise: Floats | None, uniform: Floats | None) -> None:
+        """The vision's readings into `out`; `noise` its Gaussian noise (N, 8), `uniform` the
+        draws (N, 4) that decide its dropouts (both None: exact)."""
         w, v = self.world, self.vision
         n = w.n
         x, y, phi = w.pose[:, 0], w.pose[:, 1], w.pose[:, 2]
@@ -295,7 +313,8 @@ class Sensors:
         if noise is not None:
             a = wrap(a + v.angle_noise * noise[:, :4])
             d = d * (1.0 + v.dist_noise * noise[:, 4:])
-            seen &= self.rng.random((n, 4)) >= v.dropout
+        if uniform is not None:
+            seen &= uniform >= v.dropout
         a = np.where(seen, a, 0.0)
         d = np.where(seen, d, 0.0)
         for k, name in enumerate(VISION_TARGETS):
@@ -303,7 +322,7 @@ class Sensors:
             out[f"{name}_angle"] = a[:, k]
             out[f"{name}_dist"] = d[:, k]
 
-    def _ball_hidden(self, dx, dy, ex, ey) -> np.ndarray:
+    def _ball_hidden(self, dx: Floats, dy: Floats, ex: Floats, ey: Floats) -> Bools:
         """Robots whose line of sight (ex, ey) to the ball passes through another robot's body;
         (dx, dy)[i, j] is robot j seen from robot i."""
         w = self.world
@@ -311,9 +330,10 @@ class Sensors:
         s = np.minimum(np.maximum((dx * ex[:, None] + dy * ey[:, None]) / length2[:, None], 0.0), 1.0)
         gap = np.hypot(dx - s * ex[:, None], dy - s * ey[:, None])
         blocks = (gap < w.radius) & w.active[None, :] & self._not_self
-        return blocks.any(axis=1)
+        # any(axis=1) of a 2-d array is an array; numpy's stubs also allow a scalar for any axis.
+        return cast(Bools, blocks.any(axis=1))
 
-    def _odometry(self, out: dict, noise: np.ndarray | None) -> None:
+    def _odometry(self, out: dict[str, SensorArray], noise: Floats | None) -> None:
         w, o = self.world, self.odometry
         pose = w.pose
         start = self._odo_start
@@ -339,17 +359,18 @@ class Sensors:
         out["odo_x"], out["odo_y"], out["odo_phi"] = forward, left, wrap(turned)
 
 
-def _check_buffer(name: str, array: np.ndarray) -> None:
+def _check_buffer(name: str, array: Floats) -> None:
     if array.dtype != np.float64 or not array.flags.c_contiguous:
         raise ValueError(f"sensor state {name} must be a C-contiguous float64 array")
 
 
 def _kind(type_text: str) -> type:
+    """What a reading of a sensor of this platform type is: np.ndarray for a vector, else its Python type."""
     if "[" in type_text:
         return np.ndarray
     return {"bool": bool, "int": int, "float": float}[type_text]
 
 
-def read_sensors(world: World, sensors: Sensors | None = None) -> list[dict]:
+def read_sensors(world: World, sensors: Sensors | None = None) -> list[Reading]:
     """Per-robot sensor dictionaries of `world` (exact readings unless a noisy `sensors` is given)."""
     return (sensors or Sensors(world)).read().robots()

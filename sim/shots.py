@@ -11,20 +11,49 @@ seconds (so that a keeper can face it) and is then sent toward `to`. A shot ends
 """
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
+from typing import NotRequired, TypedDict
 
 import numpy as np
+import numpy.typing as npt
 
 from sim.field import Goal
-from sim.referee import GoalScored
+from sim.referee import Event, GoalScored
 from sim.scenario import Shot, ShotSuite
 from sim.world import World
 
 STOPPED = 0.05  # m/s: a slower ball is dead
 
 
+class ShotPublic(TypedDict):
+    """A shot's result in the run's metrics and the trace's meta (the fields of ShotResult)."""
+
+    index: int
+    start: tuple[float, float]
+    to: tuple[float, float]
+    speed: float
+    on_target: bool
+    outcome: str
+    seconds: float
+    touched_by: int | None
+
+
+class ShotSummary(TypedDict):
+    """The counts of a shot suite (a run without one only has the first four)."""
+
+    total: int
+    on_target: int
+    saved: int
+    saved_on_target: NotRequired[int]
+    goals: int
+    out: NotRequired[int]
+    timeout: NotRequired[int]
+
+
 @dataclass
 class ShotResult:
+    """How one shot of a suite went."""
+
     index: int
     start: tuple[float, float]
     to: tuple[float, float]
@@ -34,8 +63,18 @@ class ShotResult:
     seconds: float  # flight time until the outcome
     touched_by: int | None  # world index of the first defending robot that touched the ball
 
-    def public(self) -> dict:
-        return asdict(self)
+    def public(self) -> ShotPublic:
+        """The result as JSON-able values, in the order of the fields (dataclasses.asdict's)."""
+        return ShotPublic(
+            index=self.index,
+            start=self.start,
+            to=self.to,
+            speed=self.speed,
+            on_target=self.on_target,
+            outcome=self.outcome,
+            seconds=self.seconds,
+            touched_by=self.touched_by,
+        )
 
 
 def on_target(shot: Shot, goal: Goal, ball_radius: float, post_radius: float) -> bool:
@@ -50,7 +89,7 @@ def on_target(shot: Shot, goal: Goal, ball_radius: float, post_radius: float) ->
 class ShotRunner:
     """Plays a `ShotSuite` in a world; `update` is called after every world step."""
 
-    def __init__(self, suite: ShotSuite, goal: Goal, world: World, defenders: np.ndarray):
+    def __init__(self, suite: ShotSuite, goal: Goal, world: World, defenders: npt.ArrayLike) -> None:
         self.suite, self.goal, self.world = suite, goal, world
         self.defenders = np.asarray(defenders, dtype=bool)
         self.results: list[ShotResult] = []
@@ -82,7 +121,7 @@ class ShotRunner:
         self.world.place_ball(shot.start, (shot.speed * dx / norm, shot.speed * dy / norm))
         self._phase, self._since = "flight", self.world.time
 
-    def update(self, event) -> bool:
+    def update(self, event: Event | None) -> bool:
         """Watch the last step; True when a shot ended and the next one was set up."""
         if self.done:
             return False
@@ -104,8 +143,8 @@ class ShotRunner:
         self.results.append(
             ShotResult(
                 index=self.index,
-                start=tuple(shot.start),
-                to=tuple(shot.to),
+                start=shot.start,
+                to=shot.to,
                 speed=shot.speed,
                 on_target=on_target(shot, self.goal, ph.radius, w.field.post_radius),
                 outcome=outcome,
@@ -116,7 +155,7 @@ class ShotRunner:
         self.begin()
         return True
 
-    def _outcome(self, event) -> str | None:
+    def _outcome(self, event: Event | None) -> str | None:
         w, g = self.world, self.goal
         if isinstance(event, GoalScored) and event.goal == g.name:
             return "goal"
@@ -132,7 +171,7 @@ class ShotRunner:
             return "timeout"
         return None
 
-    def summary(self) -> dict:
+    def summary(self) -> ShotSummary:
         """Counts for the run metrics: total, on_target, saved (all), saved_on_target, goals, ..."""
         r = self.results
         return {

@@ -5,16 +5,15 @@ team's blackboard, and whether the native kernel runs the team (all its controll
 
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import Any, Protocol, TypeGuard
 
 import numpy as np
 
 from sim import native
+from sim.arrays import Bools
 from sim.blackboard import NativeBlackboard, TeamBlackboard
+from sim.frame import InputLayout
 from sim.scenario import Scenario, TeamEntry
-
-# The sensors as one flat float64 row: (name, offset, size) per sensor.
-InputLayout = tuple[tuple[str, int, int], ...]
 
 
 class Controller(Protocol):
@@ -78,7 +77,7 @@ class Team:
 def build_teams(
     scenario: Scenario,
     controllers: Sequence[Controller],
-    active: np.ndarray,
+    active: Bools,
     frame_names: Iterable[str],
     cycle: float,
     rng: np.random.Generator,
@@ -86,13 +85,15 @@ def build_teams(
     """The scenario's teams over `controllers` (one per robot, in world order: team by team), each
     with a blackboard that knows its members' public values and who is off the field (`active`);
     the teams share the communication stream `rng`, drawn from in team order."""
-    frame_names = set(frame_names)
+    names = set(frame_names)
     c = scenario.comm
-    teams, start = [], 0
+    teams: list[Team] = []
+    start = 0
     for t, entry in enumerate(scenario.teams):
         members = range(start, start + len(entry.robots))
-        layouts = [native_input(controllers[j], frame_names) for j in members]
-        on_kernel = bool(members) and native.enabled() and all(f is not None for f in layouts)
+        inputs = [native_input(controllers[j], names) for j in members]
+        layouts = [f for f in inputs if f is not None]
+        on_kernel = bool(members) and native.enabled() and len(layouts) == len(inputs)
         kind = NativeBlackboard if on_kernel else TeamBlackboard
         board = kind(len(entry.robots), cycle, c.latency, c.loss, rng, c.stale)
         for i, j in enumerate(members):
@@ -104,9 +105,14 @@ def build_teams(
     return teams
 
 
-def native_input(ctrl: Any, frame_names: set[str]) -> tuple[InputLayout, int] | None:
+def is_native(ctrl: Controller) -> TypeGuard[NativeController]:
+    """Whether `ctrl` offers what the native kernel needs to run it (see NativeController)."""
+    return bool(getattr(ctrl, "FAST", False)) and hasattr(ctrl, "native_member")
+
+
+def native_input(ctrl: Controller, frame_names: set[str]) -> tuple[InputLayout, int] | None:
     """(input layout, row width) when the native kernel can run `ctrl` (NativeController)."""
-    if not getattr(ctrl, "FAST", False) or not hasattr(ctrl, "native_member"):
+    if not is_native(ctrl):
         return None
     layout = tuple((str(name), int(offset), int(size)) for name, offset, size in ctrl.INPUT_LAYOUT)
     if not all(name in frame_names for name, _, _ in layout):

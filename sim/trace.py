@@ -12,17 +12,36 @@ The zip entries carry a fixed date, so that a seeded run writes the same bytes e
 import io
 import json
 import zipfile
+from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import Any, TypedDict
 
 import numpy as np
+import numpy.typing as npt
+
+from sim.arrays import Bools, Floats, Ints
 
 FIXED_DATE = (1980, 1, 1, 0, 0, 0)
+
+
+class Trace(TypedDict):
+    """A trace file as `read_trace` gives it (the arrays of the module docstring)."""
+
+    time: Floats
+    poses: Floats
+    ball: Floats
+    active: Bools
+    score: Ints
+    states: Floats
+    state_width: Ints
+    team_of_robot: Ints
+    meta: dict[str, Any]  # Any: the JSON the engine wrote (scenario, field, monitors, ...)
 
 
 class TraceWriter:
     """Collects cycles in preallocated arrays; `save` writes whatever has been collected."""
 
-    def __init__(self, cycles: int, robots: int, widths: list[int], teams: int):
+    def __init__(self, cycles: int, robots: int, widths: list[int], teams: int) -> None:
         self.capacity = cycles
         self.count = 0
         self.width = np.asarray(widths, dtype=np.int64)
@@ -34,7 +53,16 @@ class TraceWriter:
         self.score = np.zeros((cycles, teams), dtype=np.int64)
         self.states = np.full((cycles, robots, n_states), np.nan)
 
-    def record(self, time: float, poses, ball, active, score, states: list) -> None:
+    def record(
+        self,
+        time: float,
+        poses: npt.ArrayLike,
+        ball: npt.ArrayLike,
+        active: npt.ArrayLike,
+        score: npt.ArrayLike,
+        states: Sequence[Sequence[float] | None],
+    ) -> None:
+        """Cycle `count`: the world's arrays and each robot's trace values (None: not recorded)."""
         k = self.count
         if k >= self.capacity:
             raise IndexError("trace is full")
@@ -48,7 +76,8 @@ class TraceWriter:
                 self.states[k, i, : len(values)] = values
         self.count += 1
 
-    def save(self, path: str | Path, team_of_robot, meta: dict) -> Path:
+    def save(self, path: str | Path, team_of_robot: Sequence[int], meta: Mapping[str, object]) -> Path:
+        """The collected cycles as a trace file with `meta` as its JSON."""
         k = self.count
         arrays = {
             "time": self.time[:k],
@@ -64,7 +93,7 @@ class TraceWriter:
         return write_npz(path, arrays)
 
 
-def write_npz(path: str | Path, arrays: dict[str, np.ndarray]) -> Path:
+def write_npz(path: str | Path, arrays: Mapping[str, npt.NDArray[np.generic]]) -> Path:
     """Like numpy.savez_compressed, but byte-identical for identical arrays (fixed entry dates)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -78,15 +107,23 @@ def write_npz(path: str | Path, arrays: dict[str, np.ndarray]) -> Path:
     return path
 
 
-def read_trace(path: str | Path) -> dict:
+def read_trace(path: str | Path) -> Trace:
     """The arrays of a trace file, with `meta` decoded from JSON."""
     with np.load(path, allow_pickle=False) as data:
-        trace = {name: data[name] for name in data.files}
-    trace["meta"] = json.loads(trace["meta"].item())
-    return trace
+        return Trace(
+            time=data["time"],
+            poses=data["poses"],
+            ball=data["ball"],
+            active=data["active"],
+            score=data["score"],
+            states=data["states"],
+            state_width=data["state_width"],
+            team_of_robot=data["team_of_robot"],
+            meta=json.loads(data["meta"].item()),
+        )
 
 
-def _jsonable(value):
+def _jsonable(value: object) -> object:
     if isinstance(value, np.generic):
         return value.item()
     if isinstance(value, np.ndarray):

@@ -9,27 +9,47 @@ are given; `serve(view)` is the wall-clock loop that the `dd-designer view` comm
 import math
 import threading
 import time
-from collections.abc import Callable, Mapping
+from abc import ABC, abstractmethod
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, ParamSpec, TypedDict
 
 import numpy as np
 import viser
 
-from sim.engine import ControllerFactory, Engine
+from sim.arrays import Bools, Floats
+from sim.engine import Engine
 from sim.field import Field
 from sim.platform import RobotPlatform, load_platform
 from sim.sensors import Sensors
+from sim.teams import ControllerFactory
 from sim.trace import read_trace
 from sim.world import World
 
 ROBOT_HEIGHT = 0.4  # m, drawn height of a robot body
 BAR_HEIGHT = 0.5  # m, drawn height of an activation of 1
 BAR_COLOURS = [(230, 60, 60), (60, 200, 90), (70, 120, 240), (240, 170, 40), (180, 80, 220), (40, 200, 210)]
+Colour = tuple[int, int, int]
+Args = ParamSpec("Args")
 
 
-def rgb(text: str) -> tuple[int, int, int]:
+class RobotLabel(TypedDict):
+    """A robot as the view names it: its team and its index in the team."""
+
+    team: str
+    index: int
+
+
+class ViewMeta(TypedDict):
+    """What a view needs of a run besides the frames (a trace file's meta has it)."""
+
+    teams: list[str]
+    robots: list[RobotLabel]
+    monitors: list[Any]  # Any: each controller's monitor, JSON of its own shape (see activations)
+
+
+def rgb(text: str) -> Colour:
     """ "#1f4fd8" -> (31, 79, 216)."""
     text = text.lstrip("#")
     return (int(text[0:2], 16), int(text[2:4], 16), int(text[4:6], 16))
@@ -44,6 +64,7 @@ def activations(monitor: Any) -> list[tuple[str, int]]:
     """(name, offset in the trace vector) of the states of class "activation" in a monitor
     description: {"states": [entry, ...]} or a plain list of entries with "name", "class" and
     optionally "offset" (default: the entry's position)."""
+    # Any: a monitor is JSON of the controller's own shape; what does not fit is skipped.
     entries = monitor.get("states", []) if isinstance(monitor, Mapping) else monitor or []
     found = []
     for i, entry in enumerate(entries):
@@ -57,10 +78,10 @@ class Frame:
     """What one cycle shows: poses (R, 3), ball (4,), active (R,), states (R, S), score by team."""
 
     time: float
-    poses: np.ndarray
-    ball: np.ndarray
-    active: np.ndarray
-    states: np.ndarray
+    poses: Floats
+    ball: Floats
+    active: Bools
+    states: Floats
     score: dict[str, int]
 
 
@@ -68,14 +89,16 @@ class RayCaster:
     """Exact (noise-free) laser ranges for drawing, from a world of its own, so that drawing
     rays never draws from the simulation's noise streams."""
 
-    def __init__(self, field: Field, platform: RobotPlatform, poses: np.ndarray, team: list[int], names):
+    def __init__(
+        self, field: Field, platform: RobotPlatform, poses: Floats, team: list[int], names: list[str]
+    ) -> None:
         self.world = World(field, platform, poses, team, names)
         self.sensors = Sensors(self.world, None)
         p = platform
         self.beams = p.laser_mount[2] - p.laser_fov / 2 + np.linspace(0.0, p.laser_fov, p.laser_beams)
         self.mount = p.laser_mount
 
-    def segments(self, frame: Frame, robots: list[int]) -> np.ndarray:
+    def segments(self, frame: Frame, robots: list[int]) -> Floats:
         """(robots x beams, 2, 3) line segments from each laser to its echo."""
         w = self.world
         w.pose[:] = frame.poses
@@ -100,7 +123,7 @@ class RayCaster:
 class FieldScene:
     """The static scene: carpet, markings, walls, goals with posts and back walls."""
 
-    def __init__(self, scene: viser.SceneApi, field: Field):
+    def __init__(self, scene: viser.SceneApi, field: Field) -> None:
         colours = {"carpet": "#2e7d32", "lines": "#ffffff", "walls": "#ffffff", **field.colours}
         margin = 0.5
         scene.add_box(
@@ -133,7 +156,14 @@ class FieldScene:
                 )
 
     @staticmethod
-    def _wall(scene, name, segment, colour, height=0.3, thickness=0.04):
+    def _wall(
+        scene: viser.SceneApi,
+        name: str,
+        segment: tuple[float, float, float, float],
+        colour: Colour,
+        height: float = 0.3,
+        thickness: float = 0.04,
+    ) -> None:
         x1, y1, x2, y2 = segment
         length = math.hypot(x2 - x1, y2 - y1)
         scene.add_box(
@@ -148,10 +178,19 @@ class FieldScene:
 class TeamScene:
     """Robots (cylinder, heading marker, label), activation bars, the ball and the laser rays."""
 
-    def __init__(self, scene, field: Field, platform: RobotPlatform, robots: list[dict], monitors: list):
+    def __init__(
+        self,
+        scene: viser.SceneApi,
+        field: Field,
+        platform: RobotPlatform,
+        robots: list[RobotLabel],
+        monitors: Sequence[object],
+    ) -> None:
         self.scene, self.radius = scene, float(platform.body.radius)
         team_colour = {g.defended_by: rgb(g.colour) for g in field.goals}
-        self.robots, self.bars, self.slots = [], [], []
+        self.robots: list[viser.FrameHandle] = []
+        self.bars: list[tuple[viser.FrameHandle, list[viser.BoxHandle]]] = []
+        self.slots: list[list[tuple[str, int]]] = []
         for j, robot in enumerate(robots):
             frame = scene.add_frame(f"/robots/{j}", show_axes=False)
             colour = team_colour.get(robot["team"], (200, 200, 200))
@@ -189,7 +228,8 @@ class TeamScene:
         self.rays = scene.add_line_segments("/rays", np.zeros((1, 2, 3)), (255, 60, 60), thickness=0.01)
         self.rays.visible = False
 
-    def show(self, frame: Frame, rays: np.ndarray | None = None) -> None:
+    def show(self, frame: Frame, rays: Floats | None = None) -> None:
+        """Robots, bars and ball as in `frame`; the laser rays (segments) when given."""
         for j, node in enumerate(self.robots):
             x, y, phi = frame.poses[j]
             node.position = (x, y, 0.0)
@@ -205,7 +245,7 @@ class TeamScene:
                 bar.position = (bar.position[0], 0.0, ROBOT_HEIGHT + 0.1 + h / 2)
         self.ball.position = (frame.ball[0], frame.ball[1], 0.11)
         if rays is not None and len(rays):
-            self.rays.points = rays
+            self.rays.points = rays.astype(np.float32)  # what viser sends (it would cast the same)
             self.rays.visible = True
         else:
             self.rays.visible = False
@@ -220,10 +260,14 @@ def _shown(value: float) -> str:
     return f"{value:.3f}" if math.isfinite(value) else "-"
 
 
-class _View:
+class _View(ABC):
     """What the live and the replay view share: the scene, the robot picker and the rays switch."""
 
-    def __init__(self, server: viser.ViserServer, field: Field, platform: RobotPlatform, meta: dict):
+    dt: float  # simulated seconds per cycle
+
+    def __init__(
+        self, server: viser.ViserServer, field: Field, platform: RobotPlatform, meta: ViewMeta
+    ) -> None:
         self.server, self.field, self.platform = server, field, platform
         self.robot_names = [f"{r['team']} {r['index']}" for r in meta["robots"]]
         self.field_scene = FieldScene(server.scene, field)
@@ -253,13 +297,23 @@ class _View:
         self.robot_picker.on_update(lambda _: self.locked(self.redraw))
         self.rays_box.on_update(lambda _: self.locked(self.redraw))
 
-    def locked(self, action, *args) -> None:
+    def locked(self, action: Callable[Args, None], *args: Args.args, **named: Args.kwargs) -> None:
+        """`action(*args)` while no other thread draws."""
         with self.lock:
-            action(*args)
+            action(*args, **named)
 
     @property
     def selected(self) -> int:
+        """The index of the robot the picker shows."""
         return self.robot_names.index(self.robot_picker.value)
+
+    @abstractmethod
+    def advance(self, steps: int = 1) -> None:
+        """`steps` cycles on (or to the end)."""
+
+    @abstractmethod
+    def redraw(self) -> None:
+        """Draw the present cycle again."""
 
     def draw(self, frame: Frame) -> None:
         rays = self.caster.segments(frame, [self.selected]) if self.rays_box.value else None
@@ -282,7 +336,7 @@ class _View:
 class LiveView(_View):
     """A scenario simulated as it is drawn."""
 
-    def __init__(self, server: viser.ViserServer, make_engine: Callable[[], Engine]):
+    def __init__(self, server: viser.ViserServer, make_engine: Callable[[], Engine]) -> None:
         self.make_engine = make_engine
         self.engine: Engine = make_engine()
         self.dt = self.engine.dt
@@ -299,13 +353,13 @@ class LiveView(_View):
         self.add_common_controls()
         self.redraw()
 
-    def _meta(self) -> dict:
+    def _meta(self) -> ViewMeta:
         e = self.engine
-        return {
-            "teams": [t.name for t in e.scenario.teams],
-            "robots": [{"team": e.scenario.teams[t].name, "index": i} for t, i, _ in e.robots],
-            "monitors": [getattr(c, "monitor", None) for c in e.controllers],
-        }
+        return ViewMeta(
+            teams=[t.name for t in e.scenario.teams],
+            robots=[RobotLabel(team=e.scenario.teams[t].name, index=i) for t, i, _ in e.robots],
+            monitors=[getattr(c, "monitor", None) for c in e.controllers],
+        )
 
     def frame(self) -> Frame:
         e, w = self.engine, self.engine.world
@@ -346,12 +400,13 @@ class ReplayView(_View):
 
     def __init__(
         self, server: viser.ViserServer, trace_path: str | Path, platform: RobotPlatform | None = None
-    ):
+    ) -> None:
         self.trace = read_trace(trace_path)
         meta = self.trace["meta"]
         self.dt = float(meta["cycle"])
         self.cycles = len(self.trace["time"])
-        super().__init__(server, Field.model_validate(meta["field"]), platform or load_platform(), meta)
+        shown = ViewMeta(teams=meta["teams"], robots=meta["robots"], monitors=meta["monitors"])
+        super().__init__(server, Field.model_validate(meta["field"]), platform or load_platform(), shown)
         gui = server.gui
         self.slider = gui.add_slider("cycle", min=0, max=max(self.cycles - 1, 1), step=1, initial_value=0)
         self.play_button = gui.add_button("play")
@@ -371,7 +426,9 @@ class ReplayView(_View):
         k = min(int(self.slider.value) + steps, self.cycles - 1)
         if k == self.cycles - 1:
             self.playing = False
-        self.slider.value = k  # its update callback redraws
+        # viser's `value` has a setter (taking T | ndarray); mypy takes it as read-only because the
+        # setter's type differs from the getter's.
+        self.slider.value = k  # type: ignore[misc]  # its update callback redraws
         self.redraw()
 
     def redraw(self) -> None:
@@ -381,7 +438,7 @@ class ReplayView(_View):
 
 def live_engine(
     scenario_file: str | Path, controller: str | None = None, factory: ControllerFactory | None = None
-):
+) -> Callable[[], Engine]:
     """A function giving a fresh engine of the scenario each call (the view's reset)."""
     from sim.controllers import controller_factory
     from sim.scenario import load_scenario
