@@ -9,6 +9,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sim.arrays import Floats
+
 STREAMS = ("sensors", "comm", "referee")
 
 
@@ -43,11 +45,12 @@ class GaussianTable:
     successive cycles rarely overlap (the table is much longer than one cycle's draw).
     """
 
-    def __init__(self, rng: np.random.Generator, size: int = 1 << 18):
+    def __init__(self, rng: np.random.Generator, size: int = 1 << 18) -> None:
         self.rng = rng
         self.table = rng.standard_normal(size)
 
-    def normal(self, scale: float, shape: tuple[int, ...]) -> np.ndarray:
+    def normal(self, scale: float, shape: tuple[int, ...]) -> Floats:
+        """A window of the table shaped `shape`, times `scale` (a new array)."""
         count = int(np.prod(shape))
         start = int(self.rng.integers(0, len(self.table) - count))
         return self.table[start : start + count].reshape(shape) * scale

@@ -28,7 +28,7 @@ import subprocess
 import tempfile
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
-from typing import Any, Protocol, runtime_checkable
+from typing import Protocol, runtime_checkable
 
 from codegen import ir
 from codegen.targets.cpp.build import CompileError, build_program
@@ -36,6 +36,7 @@ from sim.controllers import controller_factory
 from sim.document import ScenarioError
 from sim.engine import Engine
 from sim.field import Field
+from sim.frame import SensorValue
 from sim.scenario import Scenario, TeamEntry
 from sim.teams import Controller
 
@@ -44,6 +45,7 @@ TIMEOUT = 20.0  # seconds for any answer of a robot program (a compile runs befo
 # simulator went on to this robot, so on loopback it is there at once; the bound catches a bug.
 LOCKSTEP_WAIT = 10.0
 _FRAME_HEAD = struct.Struct("<4sIII")
+Numbers = float | Iterable["Numbers"]  # a sensor value: a number, or rows of them
 
 
 @runtime_checkable
@@ -196,7 +198,7 @@ class RobotProcess:
         self._reset_pending = True  # sent with the next SENSE, as the next step sees it in-process
 
     def step(
-        self, sensors: Mapping[str, Any], mates: Mapping[str, Sequence[float]] | None
+        self, sensors: Mapping[str, SensorValue], mates: Mapping[str, Sequence[float]] | None
     ) -> dict[str, float]:
         """One lock step: this cycle's mates and readings out (SENSE), the actuators back (ACT)."""
         k = self.fleet.cycle
@@ -272,7 +274,7 @@ class RobotProcess:
                 f.close()
 
 
-def _text(value: float | Iterable[Any]) -> str:
+def _text(value: Numbers) -> str:
     """A sensor value as SENSE numbers, arrays row-major; repr is exact through strtod."""
     if isinstance(value, Iterable):  # lists, tuples, numpy arrays
         return " ".join(_text(v) for v in value)

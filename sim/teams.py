@@ -12,7 +12,7 @@ import numpy as np
 from sim import native
 from sim.arrays import Bools
 from sim.blackboard import NativeBlackboard, TeamBlackboard
-from sim.frame import InputLayout
+from sim.frame import InputLayout, SensorValue
 from sim.scenario import Scenario, TeamEntry
 
 
@@ -24,7 +24,7 @@ class Controller(Protocol):
     def reset(self) -> None: ...
 
     def step(
-        self, sensors: Mapping[str, Any], mates: Mapping[str, Sequence[float]] | None
+        self, sensors: Mapping[str, SensorValue], mates: Mapping[str, Sequence[float]] | None
     ) -> Mapping[str, float]: ...
 
     def public(self) -> Mapping[str, float]: ...
