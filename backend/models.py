@@ -8,7 +8,7 @@ Revisions are immutable: nothing updates a revision row. What moves is a branch 
 from __future__ import annotations
 
 from datetime import UTC, datetime
-from typing import Any
+from typing import Any, Literal
 
 from sqlalchemy import (
     JSON,
@@ -36,8 +36,11 @@ NAMING_CONVENTION = {
     "pk": "pk_%(table_name)s",
 }
 
-ROLES = ("owner", "editor", "reviewer", "viewer")
-REVIEW_STATES = ("open", "approved", "changes_requested")
+# The values of the short text columns below (a Literal rather than an Enum column: a new value
+# needs no migration). backend/schemas.py carries them to the wire.
+Role = Literal["owner", "editor", "reviewer", "viewer"]
+ReviewState = Literal["open", "approved", "changes_requested"]
+Visibility = Literal["private", "users"]
 
 
 def utcnow() -> datetime:
@@ -113,7 +116,7 @@ class Model(Base):
     name: Mapped[str] = mapped_column(String(200))
     default_branch: Mapped[str] = mapped_column(String(100), default="main")
     # "private": members only; "users": every signed-in user may read (the shipped examples).
-    visibility: Mapped[str] = mapped_column(String(16), default="private")
+    visibility: Mapped[Visibility] = mapped_column(String(16), default="private")
     created_by: Mapped[int | None] = mapped_column(ForeignKey("users.id", ondelete="SET NULL"))
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
 
@@ -161,7 +164,7 @@ class Membership(Base):
 
     model_id: Mapped[int] = mapped_column(ForeignKey("models.id", ondelete="CASCADE"), primary_key=True)
     user_id: Mapped[int] = mapped_column(ForeignKey("users.id", ondelete="CASCADE"), primary_key=True)
-    role: Mapped[str] = mapped_column(String(16))
+    role: Mapped[Role] = mapped_column(String(16))
 
     user: Mapped[User] = relationship(lazy="joined")
 
@@ -191,7 +194,7 @@ class Review(Base):
     id: Mapped[int] = mapped_column(Integer, primary_key=True)
     revision_id: Mapped[int] = mapped_column(ForeignKey("revisions.id", ondelete="CASCADE"), index=True)
     reviewer_id: Mapped[int | None] = mapped_column(ForeignKey("users.id", ondelete="SET NULL"))
-    state: Mapped[str] = mapped_column(String(24))
+    state: Mapped[ReviewState] = mapped_column(String(24))
     comment: Mapped[str] = mapped_column(Text, default="")
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
 

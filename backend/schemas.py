@@ -12,6 +12,8 @@ from typing import Annotated, Any, Literal
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, StringConstraints
 
+from backend.models import ReviewState, Role, Visibility
+
 Document = Annotated[
     dict[str, Any],
     Field(description="A behavior model document (the YAML model format as JSON), see codegen."),
@@ -32,9 +34,6 @@ Name = Annotated[
 UserName = Annotated[str, StringConstraints(pattern=r"^[A-Za-z0-9_.-]{1,64}$")]
 BranchName = Annotated[str, StringConstraints(pattern=r"^[A-Za-z0-9_./-]{1,100}$")]
 Password = Annotated[str, StringConstraints(min_length=8, max_length=1024)]
-Role = Literal["owner", "editor", "reviewer", "viewer"]
-ReviewState = Literal["open", "approved", "changes_requested"]
-Visibility = Literal["private", "users"]
 
 
 class Public(BaseModel):

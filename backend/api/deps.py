@@ -34,7 +34,7 @@ from backend.core.db import Database
 from backend.core.security import token_hash
 from backend.core.throttle import LoginThrottle
 from backend.jobs.service import JobService
-from backend.models import ApiToken, Job, LoginSession, Model, User
+from backend.models import ApiToken, Job, LoginSession, Model, Role, User
 from backend.monitoring.hub import RunHub
 
 READ_METHODS = {"GET", "HEAD", "OPTIONS"}
@@ -154,7 +154,7 @@ AdminUser = Annotated[User, Depends(get_admin)]
 
 def authorize_for(
     connection: HTTPConnection, session: Session, user: User | None, model_id: int, capability: Capability
-) -> tuple[Model, str | None]:
+) -> tuple[Model, Role | None]:
     """permissions.authorize under the app's anonymous-read setting: the model and the user's role
     on it, else 404, 403 or 401."""
     anonymous_read = get_settings(connection).allow_anonymous_read

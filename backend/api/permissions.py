@@ -13,11 +13,11 @@ from fastapi import HTTPException, status
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
-from backend.models import Membership, Model, User
+from backend.models import Membership, Model, Role, User
 
 Capability = Literal["read", "comment", "review", "write", "manage"]
 
-CAPABILITIES: dict[Capability, frozenset[str]] = {
+CAPABILITIES: dict[Capability, frozenset[Role]] = {
     "read": frozenset({"owner", "editor", "reviewer", "viewer"}),
     "comment": frozenset({"owner", "editor", "reviewer"}),
     "review": frozenset({"owner", "reviewer"}),
@@ -26,7 +26,7 @@ CAPABILITIES: dict[Capability, frozenset[str]] = {
 }
 
 
-def role_of(session: Session, user: User | None, model: Model) -> str | None:
+def role_of(session: Session, user: User | None, model: Model) -> Role | None:
     if user is None:
         return None
     return session.scalar(
@@ -35,7 +35,7 @@ def role_of(session: Session, user: User | None, model: Model) -> str | None:
 
 
 def can(
-    user: User | None, role: str | None, model: Model, capability: Capability, anonymous_read: bool
+    user: User | None, role: Role | None, model: Model, capability: Capability, anonymous_read: bool
 ) -> bool:
     if user is not None and user.is_admin:
         return True
@@ -49,7 +49,7 @@ def can(
 
 def authorize(
     session: Session, user: User | None, model_id: int, capability: Capability, *, anonymous_read: bool
-) -> tuple[Model, str | None]:
+) -> tuple[Model, Role | None]:
     """The model and the user's role on it, if the user has `capability`; else 404 or 403."""
     model = session.get(Model, model_id)
     if model is None:

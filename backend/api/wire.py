@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import logging
+from typing import Any
 
 from pydantic import ValidationError
 from sqlalchemy.orm import Session
 
 from backend.crud.revisions import review_states
-from backend.models import Branch, Comment, Model, Revision
+from backend.models import Branch, Comment, Model, ReviewState, Revision, Role
 from backend.schemas import (
     BranchPublic,
     CheckResult,
@@ -21,7 +22,7 @@ from backend.schemas import (
 logger = logging.getLogger(__name__)
 
 
-def _fields(revision: Revision, review_state: str) -> dict:
+def _fields(revision: Revision, review_state: ReviewState) -> dict[str, Any]:
     return {
         "id": revision.id,
         "model_id": revision.model_id,
@@ -57,7 +58,7 @@ def revision_public(session: Session, revision: Revision) -> RevisionPublic:
     return RevisionPublic(**_fields(revision, state), document=revision.document, check=_check(revision))
 
 
-def model_detail(session: Session, model: Model, head: Revision, role: str | None) -> ModelDetail:
+def model_detail(session: Session, model: Model, head: Revision, role: Role | None) -> ModelDetail:
     branches: list[Branch] = model.branches
     state = review_states(session, [head.id]).get(head.id, "open")
     return ModelDetail(

@@ -8,7 +8,7 @@ from sqlalchemy import or_, select
 from sqlalchemy.orm import Session
 
 from backend.crud.revisions import new_revision
-from backend.models import Branch, Membership, Model, Revision, User
+from backend.models import Branch, Membership, Model, Revision, User, Visibility
 
 
 def create_model(
@@ -18,7 +18,7 @@ def create_model(
     document: dict[str, Any],
     message: str,
     author: User | None,
-    visibility: str = "private",
+    visibility: Visibility = "private",
     check: dict[str, Any] | None,
     branch: str = "main",
 ) -> tuple[Model, Revision]:

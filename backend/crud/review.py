@@ -5,7 +5,7 @@ from __future__ import annotations
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
-from backend.models import Comment, Review, User
+from backend.models import Comment, Review, ReviewState, User
 
 
 def add_comment(
@@ -33,7 +33,9 @@ def comments(session: Session, revision_id: int, processor: str | None = None) -
     return list(session.scalars(query.order_by(Comment.id)))
 
 
-def set_review(session: Session, revision_id: int, reviewer: User, state: str, comment: str) -> Review:
+def set_review(
+    session: Session, revision_id: int, reviewer: User, state: ReviewState, comment: str
+) -> Review:
     """Record a verdict; the newest verdict is the revision's review state (the history stays)."""
     review = Review(revision_id=revision_id, reviewer_id=reviewer.id, state=state, comment=comment)
     session.add(review)

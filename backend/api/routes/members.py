@@ -2,17 +2,21 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 from fastapi import APIRouter, HTTPException, status
 
 from backend.api.deps import ManagedModel, ReadableModel, SessionDep
 from backend.crud import models as crud
 from backend.crud import users
-from backend.models import Membership, Model
+from backend.models import Membership, Model, Role
 from backend.schemas import MemberPublic, MemberSet, Message
 
 router = APIRouter(prefix="/models/{model_id}/members", tags=["models"])
 
-NOT_FOUND = {404: {"model": Message, "description": "No such model, or you may not read it."}}
+NOT_FOUND: dict[int | str, dict[str, Any]] = {
+    404: {"model": Message, "description": "No such model, or you may not read it."}
+}
 
 
 @router.get(
@@ -25,7 +29,7 @@ def list_members(model_id: int, _model: ReadableModel, session: SessionDep) -> l
     return [MemberPublic(user=m.user.name, role=m.role) for m in crud.members(session, model_id)]
 
 
-def _guard_last_owner(session, model: Model, member: Membership | None, new_role: str | None) -> None:
+def _guard_last_owner(session, model: Model, member: Membership | None, new_role: Role | None) -> None:
     demoted = member is not None and member.role == "owner" and new_role != "owner"
     if demoted and len(crud.owners(session, model.id)) == 1:
         raise HTTPException(status.HTTP_409_CONFLICT, "a model keeps at least one owner")
