@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import yaml
 from sqlalchemy import select
@@ -28,11 +29,17 @@ class SeedReport:
     skipped: list[str] = field(default_factory=list)
 
 
-def _load(path: Path) -> dict:
+def _load(path: Path) -> dict[str, Any]:
     loaded = from_yaml_value(yaml.safe_load(path.read_text(encoding="utf-8")))
     if not isinstance(loaded, dict):
         raise DocumentError(["file"], "not a mapping at the top level")
     return loaded
+
+
+def _name_of(document: dict[str, Any], path: Path) -> str:
+    """The document's `name` if it has one, else the file's stem."""
+    name = document.get("name")
+    return name if isinstance(name, str) else path.stem
 
 
 def seed(session: Session, settings: Settings) -> SeedReport:
@@ -44,7 +51,7 @@ def seed(session: Session, settings: Settings) -> SeedReport:
         except (OSError, yaml.YAMLError, DocumentError) as exc:
             report.skipped.append(f"{path.name}: {exc}")
             continue
-        name = document.get("name") if isinstance(document.get("name"), str) else path.stem
+        name = _name_of(document, path)
         if name in known:
             continue
         session.add(
@@ -63,7 +70,7 @@ def seed(session: Session, settings: Settings) -> SeedReport:
         except (OSError, yaml.YAMLError, DocumentError) as exc:
             report.skipped.append(f"{path.name}: {exc}")
             continue
-        name = document.get("name") if isinstance(document.get("name"), str) else path.stem
+        name = _name_of(document, path)
         create_model(
             session,
             name=name,

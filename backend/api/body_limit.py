@@ -6,18 +6,20 @@ A declared Content-Length is checked up front; a chunked body is counted as it a
 from __future__ import annotations
 
 import json
+from typing import Any
 
-from starlette.exceptions import HTTPException
+from fastapi import HTTPException
 
 
 class BodyTooLarge(HTTPException):
-    """Raised from `receive`; an HTTPException, so that FastAPI's body parsing passes it through."""
+    """Raised from `receive`; an HTTPException, so that FastAPI's body parsing passes it through
+    (FastAPI's subclass of Starlette's, whose `detail` may be a list as in a validation error)."""
 
     def __init__(self, max_bytes: int):
         super().__init__(413, [_detail(max_bytes)])
 
 
-def _detail(max_bytes: int) -> dict:
+def _detail(max_bytes: int) -> dict[str, Any]:
     return {
         "loc": ["body"],
         "msg": f"request body larger than the limit of {max_bytes} bytes",

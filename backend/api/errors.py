@@ -7,17 +7,22 @@ handles every refusal of a field the same way, whether pydantic or a service lim
 from __future__ import annotations
 
 import logging
+from collections.abc import Awaitable, Callable
+from typing import TypeVar, cast
 
 from fastapi import FastAPI, Request, status
 from fastapi.exception_handlers import http_exception_handler
 from fastapi.responses import JSONResponse
 from sqlalchemy.exc import DataError, IntegrityError
 from starlette.exceptions import HTTPException
+from starlette.responses import Response
 
 from backend.checking import CheckerUnavailable
 from backend.documents import DocumentError
 
 logger = logging.getLogger(__name__)
+
+E = TypeVar("E", bound=Exception)
 
 
 def field_error(
@@ -50,7 +55,7 @@ async def _recursion_error(_request: Request, _exc: RecursionError) -> JSONRespo
     return field_error(["body"], "nested too deeply")
 
 
-async def _http_exception(request: Request, exc: HTTPException):
+async def _http_exception(request: Request, exc: HTTPException) -> Response:
     # FastAPI answers 400 "error parsing the body" for any parser failure; JSON nested deeper than
     # Python's recursion limit deserves the same answer as a document over the depth limit.
     if exc.status_code == 400 and isinstance(exc.__cause__, RecursionError):
@@ -62,11 +67,18 @@ async def _checker_unavailable(_request: Request, exc: CheckerUnavailable) -> JS
     return JSONResponse({"detail": str(exc)}, status_code=status.HTTP_503_SERVICE_UNAVAILABLE)
 
 
+def _handle(app: FastAPI, kind: type[E], handler: Callable[[Request, E], Awaitable[Response]]) -> None:
+    """Register `handler` for exceptions of `kind`, typed so that the two must agree."""
+    # Starlette types every handler as taking any Exception, though it only calls one with the class
+    # it was registered for; the cast says no more than that.
+    app.add_exception_handler(kind, cast(Callable[[Request, Exception], Awaitable[Response]], handler))
+
+
 def install(app: FastAPI) -> None:
-    app.add_exception_handler(DocumentError, _document_error)
-    app.add_exception_handler(IntegrityError, _integrity_error)
-    app.add_exception_handler(DataError, _data_error)
-    app.add_exception_handler(RecursionError, _recursion_error)
-    app.add_exception_handler(OverflowError, _overflow_error)
-    app.add_exception_handler(HTTPException, _http_exception)
-    app.add_exception_handler(CheckerUnavailable, _checker_unavailable)
+    _handle(app, DocumentError, _document_error)
+    _handle(app, IntegrityError, _integrity_error)
+    _handle(app, DataError, _data_error)
+    _handle(app, RecursionError, _recursion_error)
+    _handle(app, OverflowError, _overflow_error)
+    _handle(app, HTTPException, _http_exception)
+    _handle(app, CheckerUnavailable, _checker_unavailable)

@@ -100,7 +100,9 @@ async def _watch(url: str, headers: dict) -> dict:
             if raw.startswith(b'{"type":"frames"'):
                 latencies += [now - float(sent) for sent in _SENT.findall(raw)]
                 seqs += [int(seq) for seq in _SEQ.findall(raw)]
-                dropped = int(_DROPPED_TOTAL.search(raw).group(1))
+                found = _DROPPED_TOTAL.search(raw)
+                assert found is not None  # every batch carries it (backend/monitoring/frames.py)
+                dropped = int(found.group(1))
                 continue
             message = json.loads(raw)
             if message["type"] == "end":

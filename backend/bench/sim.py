@@ -84,7 +84,8 @@ def _split(engine: Engine) -> dict:
             pass
         wall = time.perf_counter() - start
     finally:
-        SensorFrame.robots = robots
+        # Undoes _time_method's patch of the class, which mypy sees as assigning to a method.
+        SensorFrame.robots = robots  # type: ignore[method-assign]
     per = 1e6 / engine.cycle
     parts = {f"{name}_us": clock[0] * per for name, clock in clocks.items()}
     parts["engine_us"] = wall * per - sum(parts.values())

@@ -40,7 +40,9 @@ def run(args) -> int:
     targets = args.target or ["all"]
     layout = {k: list(v) for k, v in result.document.layout.items()} if result.document else None
     try:
-        written = generate(result.program, targets, args.out, layout=layout)
+        program = result.program
+        assert program is not None  # a model without errors has its IR
+        written = generate(program, targets, args.out, layout=layout)
     except TargetError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 1

@@ -86,8 +86,16 @@ def run(args) -> int:
         return _run(args, engine)
     finally:
         if fleet is not None:  # also on Ctrl-C: no robot process outlives the command
-            for robot in engine.controllers:
-                robot.close()
+            _close_robots(engine)
+
+
+def _close_robots(engine: Engine) -> None:
+    """End the robot processes among the engine's controllers (all of them, with a fleet)."""
+    from sim.robot_process import RobotProcess
+
+    for robot in engine.controllers:
+        if isinstance(robot, RobotProcess):
+            robot.close()
 
 
 def _run(args, engine: Engine) -> int:

@@ -37,7 +37,9 @@ def run(args) -> int:
         print(f"{args.model}: not verified, the model has errors", file=sys.stderr)
         return 2 if model.problems is not None else 1
     try:
-        report = verify(result.program, cycles=max(0, args.cycles), seed=args.seed)
+        program = result.program
+        assert program is not None  # a model without errors has its IR
+        report = verify(program, cycles=max(0, args.cycles), seed=args.seed)
     except CompileError as exc:
         print(f"error: the C++ program does not compile:\n{exc}", file=sys.stderr)
         return 1

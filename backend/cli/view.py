@@ -43,7 +43,7 @@ def run(args) -> int:
             return 2
     server = viser.ViserServer(host=args.host, port=args.port)
     try:
-        view = ReplayView(server, args.replay) if args.replay else LiveView(server, make_engine)
+        view = ReplayView(server, args.replay) if make_engine is None else LiveView(server, make_engine)
         serve(view)
     finally:
         server.stop()

@@ -53,7 +53,7 @@ class JobLimits:
     @classmethod
     def from_env(cls, env) -> JobLimits:
         kinds = {
-            kind: float(env[f"DD_JOB_TIME_LIMIT_{kind.upper()}"])
+            kind.value: float(env[f"DD_JOB_TIME_LIMIT_{kind.upper()}"])
             for kind in KINDS
             if env.get(f"DD_JOB_TIME_LIMIT_{kind.upper()}")
         }

@@ -8,14 +8,14 @@ the head first, the UPDATE matches no row, the insert is rolled back and the cal
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, cast
 
-from sqlalchemy import func, select, update
+from sqlalchemy import CursorResult, func, select, update
 from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session
 
 from backend.documents import content_hash
-from backend.models import Branch, Model, Review, Revision, User
+from backend.models import Branch, Model, Review, ReviewState, Revision, User
 
 
 @dataclass
@@ -63,6 +63,14 @@ def head_of(session: Session, model: Model, branch: str | None = None) -> Revisi
     return session.get(Revision, row.head_revision_id) if row else None
 
 
+def default_head(session: Session, model: Model) -> Revision:
+    """The head of the model's default branch, which every model has: it is created with the model,
+    branches are never deleted, and only an existing branch becomes the default."""
+    head = head_of(session, model)
+    assert head is not None
+    return head
+
+
 def save(
     session: Session,
     model: Model,
@@ -99,7 +107,8 @@ def save(
             .values(head_revision_id=revision.id)
             .execution_options(synchronize_session=False)
         )
-        if moved.rowcount != 1:
+        # Session.execute is typed as returning Result; an UPDATE gives a CursorResult, which counts rows.
+        if cast(CursorResult[Any], moved).rowcount != 1:
             session.rollback()
             return _stale(session, model_id, name)
     session.commit()
@@ -109,7 +118,7 @@ def save(
 def _stale(session: Session, model_id: int, name: str) -> Stale:
     branch = get_branch(session, model_id, name)
     assert branch is not None  # branches are never deleted
-    return Stale(branch=name, head=session.get(Revision, branch.head_revision_id))
+    return Stale(branch=name, head=session.get_one(Revision, branch.head_revision_id))
 
 
 def list_revisions(
@@ -126,7 +135,7 @@ def get_revision(session: Session, model_id: int, revision_id: int) -> Revision 
     return revision if revision is not None and revision.model_id == model_id else None
 
 
-def review_states(session: Session, revision_ids: list[int]) -> dict[int, str]:
+def review_states(session: Session, revision_ids: list[int]) -> dict[int, ReviewState]:
     """The newest review verdict of each revision (missing ones are `open`)."""
     if not revision_ids:
         return {}

@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 from datetime import UTC, datetime, timedelta
+from typing import Any, cast
 
-from sqlalchemy import delete, select
+from sqlalchemy import CursorResult, delete, select
 from sqlalchemy.orm import Session
 
 from backend.core.security import (
@@ -87,7 +88,8 @@ def list_tokens(session: Session, user: User) -> list[ApiToken]:
 def delete_token(session: Session, user: User, token_id: int) -> bool:
     result = session.execute(delete(ApiToken).where(ApiToken.id == token_id, ApiToken.user_id == user.id))
     session.commit()
-    return result.rowcount == 1
+    # Session.execute is typed as returning Result; a DELETE gives a CursorResult, which counts rows.
+    return cast(CursorResult[Any], result).rowcount == 1
 
 
 def list_users(session: Session) -> list[User]:

@@ -34,7 +34,7 @@ class JobWatch:
 
 
 class JobEvents:
-    def __init__(self):
+    def __init__(self) -> None:
         self._lock = threading.Lock()
         self._watches: dict[int, set[JobWatch]] = defaultdict(set)
 

@@ -24,6 +24,9 @@ from abc import ABC, abstractmethod
 from collections.abc import Callable
 from concurrent.futures import Future, ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
+from ctypes import Array, c_longlong
+from multiprocessing.queues import Queue
+from typing import Any
 
 from backend.jobs.kinds import run_job
 from backend.jobs.limits import over_limit
@@ -89,11 +92,12 @@ class _Reporter:
 # reaches its next report; the job row says cancelled either way (the service decides that).
 CANCEL_SLOTS = 4096
 
-_worker_queue = None
-_worker_cancelled = None
+# Set in each pool process by _init_worker: where progress goes, and the cancel flags by slot.
+_worker_queue: Queue[Any] | None = None
+_worker_cancelled: Array[c_longlong] | None = None
 
 
-def _init_worker(queue, cancelled) -> None:
+def _init_worker(queue: Queue[Any], cancelled: Array[c_longlong]) -> None:
     global _worker_queue, _worker_cancelled
     _worker_queue, _worker_cancelled = queue, cancelled
 
@@ -101,6 +105,7 @@ def _init_worker(queue, cancelled) -> None:
 def _run_local(spec: JobSpec) -> JobOutcome:
     """Entry point in a worker process: progress goes back over the pool's queue."""
     queue, cancelled, slot = _worker_queue, _worker_cancelled, spec.job_id % CANCEL_SLOTS
+    assert queue is not None and cancelled is not None  # the pool's initializer ran
 
     def send(fraction: float, message: str) -> None:
         queue.put((spec.job_id, fraction, message))
@@ -187,7 +192,7 @@ class LocalExecutor(Executor):
                 for process in workers:
                     process.terminate()
             pool.shutdown(wait=True, cancel_futures=True)
-            self._pool = None  # see below: the pool's call queue holds semaphores too
+            del self._pool  # see below: the pool's call queue holds semaphores too
         self._queue.put(None)
         self._drain.join(timeout=5)
         self._queue.close()
@@ -195,7 +200,7 @@ class LocalExecutor(Executor):
         # Drop the queues now: their semaphores are released when they are collected, and uvicorn
         # ends the process by re-raising SIGTERM, with no collection at exit; the resource tracker
         # would then warn about "leaked semaphore objects".
-        self._queue = None
+        del self._queue
 
 
 # --- Dask distributed ---------------------------------------------------------------------------

@@ -78,7 +78,9 @@ def json_safe(value: Any) -> Any:
 
 def snapshot(job: Job) -> dict[str, Any]:
     """What a job watcher is told each time the job changes (backend.messages.JobEvent)."""
-    event = JobEvent(id=job.id, state=job.state, progress=job.progress, message=job.message, error=job.error)
+    event = JobEvent(
+        id=job.id, state=JobState(job.state), progress=job.progress, message=job.message, error=job.error
+    )
     return event.model_dump(mode="json")
 
 
@@ -180,7 +182,8 @@ class JobService:
             logger.exception("could not submit job %s", job.id)
             future = Future()
             future.set_exception(JobFailed(f"could not start the job: {exc}"))
-        future.add_done_callback(lambda done, job_id=job.id: self._writes.put(("done", job_id, done)))
+        job_id = job.id
+        future.add_done_callback(lambda done: self._writes.put(("done", job_id, done)))
         return job
 
     # --- cancelling -------------------------------------------------------------------------------

@@ -155,12 +155,16 @@ def _save_rate(m: dict) -> float | None:
     return shots["saved"] / shots["on_target"] if shots["on_target"] else None
 
 
+def _goals_of(team: str) -> Callable[[dict], float | None]:
+    return lambda m: m["score"].get(team, 0)
+
+
 def _metrics(runs: list[dict]) -> dict[str, Callable[[dict], float | None]]:
     """The per-run figures a benchmark compares, by label (goals per team of the runs)."""
     teams = sorted({team for m in runs for team in m["score"]})
     return {
         "save rate (saved / on target)": _save_rate,
-        **{f"goals scored by {team}": (lambda m, team=team: m["score"].get(team, 0)) for team in teams},
+        **{f"goals scored by {team}": _goals_of(team) for team in teams},
         "shots saved": lambda m: m["shots"]["saved"],
         "goals conceded (shots)": lambda m: m["shots"]["goals"],
     }

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import io
 import zipfile
+from typing import Any
 
 from fastapi import APIRouter, HTTPException, Request, status
 from fastapi.responses import JSONResponse, Response
@@ -30,6 +31,7 @@ from backend.api.deps import (
 from backend.api.errors import field_error
 from backend.artifacts import open_blob
 from backend.crud.revisions import get_revision, head_of
+from backend.jobs.spec import JobKind, JobState
 from backend.jobs.wire import PARAMS, ArtifactPublic, JobCreate, JobEnded, JobPublic
 from backend.models import Artifact, Job, User
 from backend.monitoring.hub import RunHub
@@ -38,7 +40,9 @@ from backend.services import job_run_name
 
 router = APIRouter(tags=["jobs"])
 
-NOT_FOUND = {404: {"model": Message, "description": "No such job or model, or you may not read it."}}
+NOT_FOUND: dict[int | str, dict[str, Any]] = {
+    404: {"model": Message, "description": "No such job or model, or you may not read it."}
+}
 
 
 def job_public(session: Session, job: Job) -> JobPublic:
@@ -47,9 +51,9 @@ def job_public(session: Session, job: Job) -> JobPublic:
         id=job.id,
         model_id=job.model_id,
         revision_id=job.revision_id,
-        kind=job.kind,
+        kind=JobKind(job.kind),
         params=job.params or {},
-        state=job.state,
+        state=JobState(job.state),
         progress=job.progress,
         message=job.message,
         error=job.error,
@@ -57,7 +61,7 @@ def job_public(session: Session, job: Job) -> JobPublic:
         created_at=job.created_at,
         started_at=job.started_at,
         finished_at=job.finished_at,
-        created_by=session.get(User, job.created_by).name if job.created_by is not None else None,
+        created_by=session.get_one(User, job.created_by).name if job.created_by is not None else None,
         artifacts=[
             ArtifactPublic(
                 id=a.id,
@@ -189,6 +193,7 @@ def cancel_job(
     """Cancel a job: a queued one is `cancelled` at once (200); a running one is asked to stop
     (202, its message says so) and becomes `cancelled` when its worker stops it at its next progress
     report, or keeps its outcome if it ends first. Watch `/ws/jobs/{id}` for the end."""
+    assert job.model_id is not None  # ReadableJob answers 404 for a job without a model
     authorize_for(request, session, user, job.model_id, "write")
     session.commit()  # no transaction of ours stays open while the job service writes the row
     try:
@@ -199,7 +204,7 @@ def cancel_job(
         ) from None
     session.refresh(job)
     if answer.outcome == "ended":
-        ended = JobEnded(detail=f"job {job_id} has ended already: {job.state}", state=job.state)
+        ended = JobEnded(detail=f"job {job_id} has ended already: {job.state}", state=JobState(job.state))
         return JSONResponse(ended.model_dump(), status_code=status.HTTP_409_CONFLICT)
     if answer.outcome == "stopping":
         response.status_code = status.HTTP_202_ACCEPTED

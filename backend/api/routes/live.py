@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import asyncio
 import time
+from typing import Any
 
 from fastapi import APIRouter, WebSocket, WebSocketDisconnect
 from pydantic import ValidationError
@@ -69,22 +70,7 @@ async def live_validation(websocket: WebSocket, model_id: int, settings: Setting
             if message["type"] == "websocket.disconnect":
                 return
             start = time.perf_counter()
-            text = message.get("text")
-            if text is None or len(text) > settings.limits.max_body_bytes:
-                seq, error = (
-                    None,
-                    {
-                        "error": f"send JSON text messages of at most {settings.limits.max_body_bytes} bytes",
-                        "loc": [],
-                    },
-                )
-            else:
-                try:
-                    seq, error = draft.apply(strict_json(text))
-                except (ValueError, RecursionError) as exc:
-                    seq, error = None, {"error": f"not a JSON message: {exc}", "loc": []}
-            if error is None and draft.document is None:
-                error = {"error": "no draft yet: send {document: MODEL} first", "loc": []}
+            seq, error = _apply_text(draft, message.get("text"), settings.limits.max_body_bytes)
             if error is not None:
                 await websocket.send_json(LiveError(seq=seq, **error).model_dump(mode="json"))
                 continue
@@ -97,6 +83,20 @@ async def live_validation(websocket: WebSocket, model_id: int, settings: Setting
             await websocket.send_json(check.model_dump(mode="json"))
     except WebSocketDisconnect:
         return
+
+
+def _apply_text(draft: Draft, text: str | None, max_bytes: int) -> tuple[Any, dict[str, Any] | None]:
+    """Apply one websocket message to the draft: (seq, None) when there is a draft to check, else
+    (seq, the fields of a LiveError)."""
+    if text is None or len(text) > max_bytes:
+        return None, {"error": f"send JSON text messages of at most {max_bytes} bytes", "loc": []}
+    try:
+        seq, error = draft.apply(strict_json(text))
+    except (ValueError, RecursionError) as exc:
+        return None, {"error": f"not a JSON message: {exc}", "loc": []}
+    if error is None and draft.document is None:
+        error = {"error": "no draft yet: send {document: MODEL} first", "loc": []}
+    return seq, error
 
 
 # --- monitoring: watch a run --------------------------------------------------------------------

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 import re
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
 import yaml
 from fastapi import APIRouter, File, Form, HTTPException, Query, UploadFile, status
@@ -22,9 +22,9 @@ from backend.api.permissions import role_of
 from backend.api.wire import model_detail
 from backend.checking import check_or_none
 from backend.crud import models as crud
-from backend.crud.revisions import get_revision, head_of
+from backend.crud.revisions import default_head, get_revision, head_of
 from backend.documents import DocumentError, enforce_limits, parse_file
-from backend.models import User
+from backend.models import User, Visibility
 from backend.schemas import (
     Message,
     ModelCreate,
@@ -35,7 +35,9 @@ from backend.schemas import (
 
 router = APIRouter(prefix="/models", tags=["models"])
 
-NOT_FOUND = {404: {"model": Message, "description": "No such model, or you may not read it."}}
+NOT_FOUND: dict[int | str, dict[str, Any]] = {
+    404: {"model": Message, "description": "No such model, or you may not read it."}
+}
 
 
 def _name_of(name: str | None, document: dict, limits_name: int) -> str:
@@ -47,7 +49,9 @@ def _name_of(name: str | None, document: dict, limits_name: int) -> str:
     raise DocumentError(["body", "name"], "give a name, or a document with a `name`")
 
 
-def _create(session, settings, user: User, name: str | None, document: dict, message: str, visibility: str):
+def _create(
+    session, settings, user: User, name: str | None, document: dict, message: str, visibility: Visibility
+):
     enforce_limits(document, settings.limits)
     model_name = _name_of(name, document, settings.limits.max_name_chars)
     check = check_or_none(document)
@@ -97,7 +101,7 @@ def import_model(
     session: SessionDep,
     settings: SettingsDep,
     name: Annotated[str | None, Form(max_length=200)] = None,
-    visibility: Annotated[Literal["private", "users"], Form()] = "private",
+    visibility: Annotated[Visibility, Form()] = "private",
 ) -> ModelDetail:
     """Create a model from an uploaded YAML or JSON file (the same document `dd-designer check` reads)."""
     filename = file.filename or "upload"
@@ -114,7 +118,7 @@ def import_model(
 )
 def read_model(model_id: int, model: ReadableModel, user: Reader, session: SessionDep) -> ModelDetail:
     """The model with the head revision of its default branch, including its `document`."""
-    return model_detail(session, model, head_of(session, model), role_of(session, user, model))
+    return model_detail(session, model, default_head(session, model), role_of(session, user, model))
 
 
 @router.patch(
@@ -136,7 +140,7 @@ def update_model(
     if body.visibility is not None:
         model.visibility = body.visibility
     session.commit()
-    return model_detail(session, model, head_of(session, model), role)
+    return model_detail(session, model, default_head(session, model), role)
 
 
 def _download_name(name: str) -> str:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Any
 
 from fastapi import APIRouter, HTTPException, Query, status
 
@@ -25,7 +25,9 @@ from backend.schemas import (
 
 router = APIRouter(prefix="/models/{model_id}", tags=["review"])
 
-NOT_FOUND = {404: {"model": Message, "description": "No such model or revision, or you may not read it."}}
+NOT_FOUND: dict[int | str, dict[str, Any]] = {
+    404: {"model": Message, "description": "No such model or revision, or you may not read it."}
+}
 
 
 def _revision(session, model_id: int, revision_id: int) -> Revision:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Any
 
 from fastapi import APIRouter, File, Form, HTTPException, Query, UploadFile, status
 from fastapi.responses import JSONResponse
@@ -24,11 +24,13 @@ from backend.schemas import (
 
 router = APIRouter(prefix="/models/{model_id}", tags=["revisions"])
 
-NOT_FOUND = {404: {"model": Message, "description": "No such model or revision, or you may not read it."}}
+NOT_FOUND: dict[int | str, dict[str, Any]] = {
+    404: {"model": Message, "description": "No such model or revision, or you may not read it."}
+}
 
 
 # The answers of both ways to save (a JSON document or an uploaded file) besides 201.
-SAVE_RESPONSES = {
+SAVE_RESPONSES: dict[int | str, dict[str, Any]] = {
     **NOT_FOUND,
     403: {"model": Message, "description": "Saving takes the editor or owner role."},
     409: {"model": Conflict, "description": "The branch head is not `base` any more; nothing was stored."},

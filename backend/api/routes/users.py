@@ -35,7 +35,7 @@ def read_me(user: CurrentUser) -> UserPublic:
 def change_password(body: PasswordChange, user: CurrentUser, session: SessionDep) -> Message:
     if users.authenticate(session, user.name, body.current) is None:
         raise HTTPException(status.HTTP_403_FORBIDDEN, "the current password is wrong")
-    users.set_password(session, session.get(User, user.id), body.new)
+    users.set_password(session, session.get_one(User, user.id), body.new)
     return Message(detail="password changed")
 
 
