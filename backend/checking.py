@@ -13,6 +13,8 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from typing import Any
 
+from codegen.check import Checker
+
 logger = logging.getLogger(__name__)
 
 # A Checker keeps parse caches and its last run (for incremental re-checks) in plain attributes, so
@@ -20,15 +22,13 @@ logger = logging.getLogger(__name__)
 # per check, let a quick validation pass a slow one without one cache per pool thread.
 # LIFO: the most recently used Checker has the warmest cache.
 CHECKERS = 4
-_checkers: queue.LifoQueue = queue.LifoQueue()
+_checkers: queue.LifoQueue[Checker] = queue.LifoQueue()
 _lent = 0
 
 
 @contextmanager
-def _checker() -> Iterator[Any]:
+def _checker() -> Iterator[Checker]:
     global _lent
-    from codegen.check import Checker
-
     try:
         checker = _checkers.get_nowait()
     except queue.Empty:
@@ -48,16 +48,8 @@ def _checker() -> Iterator[Any]:
 CHECKER_CRASH = "E_CHECKER_CRASH"
 
 
-class CheckerUnavailable(RuntimeError):
-    """codegen.check is not importable (the compiler front end is not installed)."""
-
-
 def check(document: dict[str, Any]) -> dict[str, Any]:
     """The checker's answer `{"ok", "diagnostics", "schedule"}` for `document`."""
-    try:
-        import codegen.check  # noqa: F401
-    except ImportError as exc:
-        raise CheckerUnavailable(f"the checker (codegen.check) is not available: {exc}") from exc
     try:
         with _checker() as checker:
             return checker.check(document).to_json()
@@ -79,12 +71,3 @@ def check(document: dict[str, Any]) -> dict[str, Any]:
             ],
             "schedule": [],
         }
-
-
-def check_or_none(document: dict[str, Any]) -> dict[str, Any] | None:
-    """Like `check`, but None when the checker is not installed (the revision is stored unchecked)."""
-    try:
-        return check(document)
-    except CheckerUnavailable:
-        logger.warning("storing a revision without checking it: codegen.check is not available")
-        return None

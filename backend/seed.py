@@ -15,7 +15,7 @@ import yaml
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
-from backend.checking import check_or_none
+from backend import checking
 from backend.core.config import Settings
 from backend.crud.models import create_model
 from backend.documents import DocumentError, content_hash, enforce_limits, from_yaml_value
@@ -78,7 +78,7 @@ def seed(session: Session, settings: Settings) -> SeedReport:
             message=f"Shipped example examples/{path.name}",
             author=None,
             visibility="users",
-            check=check_or_none(document),
+            check=checking.check(document),
         )
         report.models.append(name)
     return report

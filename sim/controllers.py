@@ -15,6 +15,9 @@ from codegen import ir
 from codegen.check import check_document
 from codegen.diagnostics import Diagnostic
 from codegen.model.loading import LoadError, read_structured
+from codegen.targets.cpp.build import CompileError
+from codegen.targets.cpp.controller import load_cpp_controller
+from codegen.targets.python import load_controller
 from sim.document import ScenarioError
 from sim.scenario import Scenario, TeamEntry
 from sim.teams import Controller, ControllerFactory
@@ -62,27 +65,16 @@ def _problem(d: Diagnostic) -> tuple[str, str]:
 
 
 class TargetUnavailable(Exception):
-    """A controller target that cannot be built here (not installed, or its compilation failed)."""
+    """A controller target that cannot be built here (its compilation failed, or there is no compiler)."""
 
 
 def python_class(program: ir.Program) -> type:
     """The generated Python controller class of a checked model."""
-    try:
-        from codegen.targets.python import load_controller
-    except ImportError:
-        raise TargetUnavailable("the Python target (codegen.targets.python) is not available") from None
     return load_controller(program)
 
 
 def cpp_class(program: ir.Program) -> type:
     """The compiled C++ controller class (ctypes), compiled once per model and cached."""
-    try:
-        from codegen.targets.cpp.build import CompileError
-        from codegen.targets.cpp.controller import load_cpp_controller
-    except ImportError:
-        raise TargetUnavailable(
-            "the C++ controller wrapper (codegen.targets.cpp.controller) is not available"
-        ) from None
     try:
         return load_cpp_controller(program)
     except CompileError as error:

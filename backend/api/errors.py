@@ -10,14 +10,13 @@ import logging
 from collections.abc import Awaitable, Callable
 from typing import TypeVar, cast
 
-from fastapi import FastAPI, Request, status
+from fastapi import FastAPI, Request
 from fastapi.exception_handlers import http_exception_handler
 from fastapi.responses import JSONResponse
 from sqlalchemy.exc import DataError, IntegrityError
 from starlette.exceptions import HTTPException
 from starlette.responses import Response
 
-from backend.checking import CheckerUnavailable
 from backend.documents import DocumentError
 
 logger = logging.getLogger(__name__)
@@ -63,10 +62,6 @@ async def _http_exception(request: Request, exc: HTTPException) -> Response:
     return await http_exception_handler(request, exc)
 
 
-async def _checker_unavailable(_request: Request, exc: CheckerUnavailable) -> JSONResponse:
-    return JSONResponse({"detail": str(exc)}, status_code=status.HTTP_503_SERVICE_UNAVAILABLE)
-
-
 def _handle(app: FastAPI, kind: type[E], handler: Callable[[Request, E], Awaitable[Response]]) -> None:
     """Register `handler` for exceptions of `kind`, typed so that the two must agree."""
     # Starlette types every handler as taking any Exception, though it only calls one with the class
@@ -81,4 +76,3 @@ def install(app: FastAPI) -> None:
     _handle(app, RecursionError, _recursion_error)
     _handle(app, OverflowError, _overflow_error)
     _handle(app, HTTPException, _http_exception)
-    _handle(app, CheckerUnavailable, _checker_unavailable)

@@ -19,28 +19,11 @@ import yaml
 
 from codegen.check import check_document
 from codegen.model.synthetic import synthetic_model
+from codegen.project import TARGETS, renderer
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 TARGET_US = {"python": 100.0, "cpp": 2.0}
 TARGET_ALL_1000_S = 2.0
-
-
-def _targets() -> list[str]:
-    try:
-        from codegen.project import TARGETS
-    except ImportError:
-        return ["python", "cpp"]
-    return list(TARGETS)
-
-
-def _renderer(target: str):
-    try:
-        from codegen.project import renderer
-    except ImportError:
-        import importlib
-
-        return importlib.import_module(f"codegen.targets.{target}").render
-    return renderer(target)
 
 
 def _program(name: str):
@@ -52,8 +35,8 @@ def _program(name: str):
 
 def generation_times(program, repeats: int) -> dict[str, float]:
     out = {}
-    for target in _targets():
-        render = _renderer(target)
+    for target in TARGETS:
+        render = renderer(target)
         times = []
         for _ in range(repeats):
             t = time.perf_counter()
@@ -155,7 +138,7 @@ def run(args) -> int:
     if args.json:
         print(json.dumps(r, indent=2))
         return 0
-    targets = _targets()
+    targets = list(TARGETS)
     print("generation time (ms)")
     print(f"  {'model':<18}" + "".join(f"{t:>10}" for t in targets))
     for name, row in r["generation_ms"].items():

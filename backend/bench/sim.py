@@ -17,9 +17,11 @@ plain one.
 from __future__ import annotations
 
 import json
+import shutil
 import sys
 import time
 
+from codegen.targets.cpp.build import COMPILER
 from sim.benchmark import System, compare
 from sim.controllers import controller_factory
 from sim.document import ScenarioError
@@ -105,11 +107,8 @@ def _time_method(obj, name: str, clock: list[float]) -> None:
 
 
 def cpp_available() -> bool:
-    try:
-        import codegen.targets.cpp.controller  # noqa: F401
-    except ImportError:
-        return False
-    return True
+    """Whether the C++ controllers can be built here: the compiler (DD_CXX, else g++) is on the path."""
+    return shutil.which(COMPILER) is not None
 
 
 def register(subparsers) -> None:

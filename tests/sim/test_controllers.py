@@ -5,6 +5,7 @@ from pathlib import Path
 
 import pytest
 
+from codegen.targets.cpp import build
 from sim.controllers import controller_factory, expand_monitor, resolve_model
 from sim.document import ScenarioError
 from sim.fault import state_name
@@ -70,13 +71,8 @@ def test_one_class_per_model_and_team_overrides():
 
 
 def test_cpp_compile_failure_is_a_scenario_error(monkeypatch):
-    compile_module = pytest.importorskip("codegen.targets.cpp.build")
-    wrapper = pytest.importorskip("codegen.targets.cpp.controller")
-
-    def fail(program):
-        raise compile_module.CompileError("g++: error: out of memory")
-
-    monkeypatch.setattr(wrapper, "load_cpp_controller", fail)
+    # A compiler that fails on everything (`false` exits 1): a build the cache cannot answer.
+    monkeypatch.setattr(build, "COMPILER", "false")
     scenario, _ = make_scenario([team("blue", [[-4.0, 0.0, 0.0]], controller="cpp")])
     with pytest.raises(
         ScenarioError, match=r"teams\[0\]\.controller: the generated C\+\+ of goalkeeper did not"

@@ -10,6 +10,7 @@ import yaml
 from fastapi import APIRouter, File, Form, HTTPException, Query, UploadFile, status
 from fastapi.responses import Response
 
+from backend import checking
 from backend.api.deps import (
     CurrentUser,
     ManagedModel,
@@ -20,7 +21,6 @@ from backend.api.deps import (
 )
 from backend.api.permissions import role_of
 from backend.api.wire import model_detail
-from backend.checking import check_or_none
 from backend.crud import models as crud
 from backend.crud.revisions import default_head, get_revision, head_of
 from backend.documents import DocumentError, enforce_limits, parse_file
@@ -54,7 +54,7 @@ def _create(
 ):
     enforce_limits(document, settings.limits)
     model_name = _name_of(name, document, settings.limits.max_name_chars)
-    check = check_or_none(document)
+    check = checking.check(document)
     model, revision = crud.create_model(
         session,
         name=model_name,

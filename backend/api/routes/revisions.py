@@ -7,9 +7,9 @@ from typing import Annotated, Any
 from fastapi import APIRouter, File, Form, HTTPException, Query, UploadFile, status
 from fastapi.responses import JSONResponse
 
+from backend import checking
 from backend.api.deps import CurrentUser, ReadableModel, SessionDep, SettingsDep, WritableModel
 from backend.api.wire import revision_public, revision_summaries
-from backend.checking import check_or_none
 from backend.crud import revisions as crud
 from backend.documents import DocumentError, enforce_limits, parse_file
 from backend.schemas import (
@@ -114,7 +114,7 @@ def _store(session, settings, user, model, base_id: int, document: dict, message
     # End the reading transaction before the (possibly slow) check: on SQLite a writer session holds
     # the write lock from its first statement, and the check needs no database.
     session.commit()
-    check = check_or_none(document)
+    check = checking.check(document)
     outcome = crud.save(
         session, model, base=base, document=document, message=message, branch=branch, author=user, check=check
     )

@@ -7,7 +7,7 @@ from fastapi import APIRouter
 from backend.api.deps import Reader, SettingsDep
 from backend.checking import check
 from backend.documents import canonical_json, enforce_limits
-from backend.schemas import CheckResult, Message, ValidateRequest
+from backend.schemas import CheckResult, ValidateRequest
 
 router = APIRouter(tags=["validate"])
 
@@ -18,7 +18,6 @@ router = APIRouter(tags=["validate"])
     response_model=CheckResult,
     responses={
         413: {"description": "A limit (body size, processors, code length) was exceeded."},
-        503: {"model": Message, "description": "The checker is not installed."},
     },
 )
 def validate(body: ValidateRequest, _user: Reader, settings: SettingsDep) -> CheckResult:
