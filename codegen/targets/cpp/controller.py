@@ -13,14 +13,26 @@ cycles itself: no Python work per robot and cycle.
 from __future__ import annotations
 
 import ctypes
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING, Any, SupportsFloat
 
 from codegen import ir
 from codegen.model.document import StateClass
 from codegen.targets.cpp.build import build_library
 from codegen.targets.printer import parameter_value
 from codegen.targets.python import monitor_table
+
+if TYPE_CHECKING:
+    from typing_extensions import TypeIs
+
+# What `set` takes for a slot: a number, or nested sequences of numbers (lists, tuples, numpy arrays).
+Reading = SupportsFloat | Iterable["Reading"]
+# What `get` gives back: a number (float, int or bool by the slot's type), or nested lists of them.
+Value = float | list["Value"]
+Scalar = float | int | bool
+# A base type's Python conversion: what a double of the C++ model becomes when read back.
+_CONVERSIONS: dict[str, Callable[[float], Scalar]] = {"float": float, "int": int, "bool": bool}
 
 _D = ctypes.c_double
 _PD = ctypes.POINTER(ctypes.c_double)
@@ -65,8 +77,14 @@ def open_library(path: Path) -> ctypes.CDLL:
     return lib
 
 
-def _flat(value) -> list[float]:
-    if isinstance(value, Sequence) or (hasattr(value, "__len__") and not isinstance(value, str | bytes)):
+def _is_array(value: Reading) -> TypeIs[Iterable[Reading]]:
+    """Whether `value` is an array's value: a sequence, or anything with a length that is not text."""
+    return isinstance(value, Sequence) or (hasattr(value, "__len__") and not isinstance(value, str | bytes))
+
+
+def _flat(value: Reading) -> list[float]:
+    """The doubles of a value in row-major order: `[[1, 2], [3, 4]]` -> `[1.0, 2.0, 3.0, 4.0]`."""
+    if _is_array(value):
         out: list[float] = []
         for v in value:
             out += _flat(v)
@@ -74,8 +92,9 @@ def _flat(value) -> list[float]:
     return [float(value)]
 
 
-def _unflat(values: list[float], dims: tuple[int, ...], base: str):
-    conv = {"float": float, "int": int, "bool": bool}[base]
+def _unflat(values: list[float], dims: tuple[int, ...], base: str) -> Value:
+    """The value of a slot of type `base` with `dims` from its doubles (the inverse of `_flat`)."""
+    conv = _CONVERSIONS[base]
     if not dims:
         return conv(values[0])
     step = len(values) // dims[0]
@@ -87,14 +106,42 @@ def _unflat(values: list[float], dims: tuple[int, ...], base: str):
 class CppController:
     """Base class; `load_cpp_controller` makes a subclass bound to one compiled model."""
 
+    # Set by controller_class for one compiled model.
     _lib: ctypes.CDLL
     _program: ir.Program
-    MONITOR: list[dict]
+    MODEL: str
+    REVISION: str
+    CYCLE: float
+    TEAM_SIZE: int
+    SENSORS: tuple[str, ...]
+    ACTUATORS: tuple[str, ...]
+    PUBLIC: tuple[str, ...]
+    PARAMETERS: dict[str, Scalar]
+    TRACE_SIZE: int
+    MONITOR: list[dict[str, Any]]
+    INPUT_LAYOUT: tuple[tuple[str, int, int], ...]
+    FAST: bool
+    _SLOTS: dict[str, int]
+    _SENSOR_SLOTS: dict[str, int]
+    _SENSOR_SPANS: dict[str, tuple[int, int]]
+    _NESTED: dict[str, bool]
+    _N_SENSOR_VALUES: int
+    _SIZES: list[int]
+    _TYPES: list[tuple[str, tuple[int, ...]]]
+    _PARAMS: dict[str, tuple[int, str]]
+    _PUBLIC_TYPES: list[str]
+    _PUBLIC_CONV: tuple[Callable[[float], Scalar], ...]
+    _PUBLIC_FLOAT: bool
+    _CYCLE_OUT: int  # the address of a symbol of the library: never null
+    _UWK: tuple[int, int, int]
+    # ddc_public_values with plain addresses: (handle, values buffer, count) -> count.
+    _fast_public: Callable[[int, int, int], int]
 
-    def __init__(self, params: Mapping | None = None):
-        self._h = self._lib.ddc_create()
-        if not self._h:
+    def __init__(self, params: Mapping[str, Scalar] | None = None):
+        handle = self._lib.ddc_create()
+        if not handle:
             raise MemoryError("ddc_create failed")
+        self._h: int = handle
         self._trace = (_D * self.TRACE_SIZE)()
         self._act = (_D * max(1, len(self.ACTUATORS)))()
         self._sensors = (_D * max(1, self._N_SENSOR_VALUES))()
@@ -106,11 +153,11 @@ class CppController:
         for name, value in (params or {}).items():
             self.set_param(name, value)
 
-    def __del__(self):
+    def __del__(self) -> None:
         h = getattr(self, "_h", None)
         if h:
             self._lib.ddc_destroy(h)
-            self._h = None
+            self._h = 0  # null: destroyed
 
     def reset(self) -> None:
         self._lib.ddc_reset(self._h)
@@ -126,16 +173,21 @@ class CppController:
 
     @property
     def cycle_count(self) -> int:
-        return self._lib.ddc_cycle_count(self._h)
+        count: int = self._lib.ddc_cycle_count(self._h)
+        return count
 
-    def _put(self, slot: int, value) -> None:
+    def _put(self, slot: int, value: Reading) -> None:
         flat = _flat(value)
         n = self._SIZES[slot]
         flat = (flat + [0.0] * n)[:n]
         if self._lib.ddc_set(self._h, slot, (_D * n)(*flat), n) != 0:
             raise ValueError(f"cannot set slot {slot}")
 
-    def step(self, sensors: Mapping, mates: Mapping | None = None) -> dict[str, float]:
+    # A sensor's reading is a number or (for an array) a sequence by its type, which a type cannot tie
+    # to its name: Any, as in the generated Python Controller (and numpy arrays pass as they are).
+    def step(
+        self, sensors: Mapping[str, Any], mates: Mapping[str, Sequence[float]] | None = None
+    ) -> dict[str, float]:
         if self.cycle_count != self._mirrored:  # cycles ran without step (native_member)
             self._get_sensors()
         buf, spans = self._sensors, self._SENSOR_SPANS
@@ -150,14 +202,16 @@ class CppController:
                 flat = _flat(value) if self._NESTED[name] else list(value)
                 if len(flat) != size:
                     flat = (flat + [0.0] * size)[:size]
-                buf[offset : offset + size] = flat
+                # mypy's ctypes plugin wants exactly a list[c_double | float] here (lists are
+                # invariant); ctypes itself takes any sequence of numbers.
+                buf[offset : offset + size] = flat  # type: ignore[assignment]
         self._put_mates(mates)
         self._lib.ddc_cycle(self._h, buf, self._mates, self._counts, self._act)
         self._mirrored += 1
         act = self._act
         return {name: act[i] for i, name in enumerate(self.ACTUATORS)}
 
-    def _put_mates(self, mates: Mapping | None) -> None:
+    def _put_mates(self, mates: Mapping[str, Sequence[float]] | None) -> None:
         counts = self._counts
         if mates is None:
             for i in range(len(self.PUBLIC)):
@@ -172,7 +226,8 @@ class CppController:
                 if type(values) is not list or len(values) > team:
                     values = list(values)[:team]
                 counts[i] = len(values)
-                mbuf[i * team : i * team + len(values)] = values
+                # (as in step: the plugin wants exactly a list[c_double | float])
+                mbuf[i * team : i * team + len(values)] = values  # type: ignore[assignment]
 
     def native_member(self) -> dict[str, int]:
         """What the simulator's kernel needs to run this controller's cycles itself (`TeamMember` of
@@ -195,7 +250,7 @@ class CppController:
             "kick": kick,
         }
 
-    def get(self, name: str):
+    def get(self, name: str) -> Value:
         slot = self._SLOTS[name]
         n = self._SIZES[slot]
         buf = (_D * n)()
@@ -203,24 +258,24 @@ class CppController:
         base, dims = self._TYPES[slot]
         return _unflat(list(buf), dims, base)
 
-    def set(self, name: str, value) -> None:
+    def set(self, name: str, value: Reading) -> None:
         self._put(self._SLOTS[name], value)
         if name in self._SENSOR_SPANS:
             self._get_sensors()
 
     @property
-    def params(self) -> dict:
-        out = {}
+    def params(self) -> dict[str, Scalar]:
+        out: dict[str, Scalar] = {}
         for name, (i, base) in self._PARAMS.items():
             v = self._lib.ddc_get_param(self._h, i)
-            out[name] = {"float": float, "int": int, "bool": bool}[base](v)
+            out[name] = _CONVERSIONS[base](v)
         return out
 
-    def set_param(self, name: str, value) -> None:
+    def set_param(self, name: str, value: Scalar) -> None:
         i, _ = self._PARAMS[name]
         self._lib.ddc_set_param(self._h, i, float(value))
 
-    def public(self) -> dict:
+    def public(self) -> dict[str, Scalar]:
         n, buf = len(self.PUBLIC), self._public
         self._fast_public(self._h, ctypes.addressof(buf), n)
         if self._PUBLIC_FLOAT:
@@ -253,7 +308,9 @@ def controller_class(program: ir.Program, library: Path) -> type[CppController]:
     layout = program.trace_layout()
     slots = {t.name: i for i, t in enumerate(layout)}
     sensors = {s.name for s in program.states_of(StateClass.SENSOR)}
-    attrs = {
+    actuators = tuple(sp.actuator for sp in program.superposition)
+    fast = all(a in actuators for a in ("u", "w", "kick"))
+    attrs: dict[str, object] = {
         "_lib": lib,
         "_program": program,
         "MODEL": program.name,
@@ -261,7 +318,7 @@ def controller_class(program: ir.Program, library: Path) -> type[CppController]:
         "CYCLE": program.cycle,
         "TEAM_SIZE": program.team_size,
         "SENSORS": tuple(s.name for s in program.states_of(StateClass.SENSOR)),
-        "ACTUATORS": tuple(sp.actuator for sp in program.superposition),
+        "ACTUATORS": actuators,
         "PUBLIC": tuple(s.name for s in program.public),
         "PARAMETERS": {p.name: parameter_value(p) for p in program.parameters},
         "TRACE_SIZE": sum(t.type.size for t in layout),
@@ -275,20 +332,17 @@ def controller_class(program: ir.Program, library: Path) -> type[CppController]:
         "_TYPES": [(t.type.base, t.type.dims) for t in layout],
         "_PARAMS": {p.name: (i, p.type.base) for i, p in enumerate(program.parameters)},
         "_PUBLIC_TYPES": [s.type.base for s in program.public],
-        "_PUBLIC_CONV": tuple(
-            {"float": float, "int": int, "bool": bool}[s.type.base] for s in program.public
-        ),
+        "_PUBLIC_CONV": tuple(_CONVERSIONS[s.type.base] for s in program.public),
         "_PUBLIC_FLOAT": all(s.type.base == "float" for s in program.public),
         "_CYCLE_OUT": ctypes.cast(lib["ddc_cycle_out"], ctypes.c_void_p).value,
         "_fast_public": staticmethod(fast_public),
     }
-    actuators = attrs["ACTUATORS"]
     # Sensors in slot order, (name, offset, size): the flat row ddc_cycle reads.
     attrs["INPUT_LAYOUT"] = tuple(
         (t.name, t.offset, t.type.size) for t in sorted(layout, key=lambda t: t.offset) if t.name in sensors
     )
-    attrs["FAST"] = all(a in actuators for a in ("u", "w", "kick"))
-    attrs["_UWK"] = tuple(actuators.index(a) for a in ("u", "w", "kick")) if attrs["FAST"] else (0, 0, 0)
+    attrs["FAST"] = fast
+    attrs["_UWK"] = tuple(actuators.index(a) for a in ("u", "w", "kick")) if fast else (0, 0, 0)
     return type(f"{program.name}_cpp", (CppController,), attrs)
 
 

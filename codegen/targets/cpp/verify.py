@@ -11,11 +11,16 @@ from __future__ import annotations
 import math
 import random
 import struct
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any, Protocol
 
 from codegen import ir
+from codegen.lang.types import Type
 from codegen.model.document import StateClass
+
+if TYPE_CHECKING:
+    from codegen.targets.cpp.controller import Scalar, Value
 
 SPECIALS = (0.0, -0.0, 1e300, -1e300, 5e-324, -5e-324, math.inf, -math.inf, math.nan)
 SPECIAL_RATE = 0.02
@@ -28,7 +33,7 @@ class Mismatch:
     python: float
     cpp: float
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, int | float | str]:
         return {"cycle": self.cycle, "state": self.state, "python": _num(self.python), "cpp": _num(self.cpp)}
 
 
@@ -44,7 +49,7 @@ class Report:
     def ok(self) -> bool:
         return self.mismatches == 0
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, int | dict[str, int | float | str] | None]:
         """The contract of `dd-designer verify --json`."""
         return {
             "cycles": self.cycles,
@@ -62,6 +67,15 @@ def same(a: float, b: float) -> bool:
     return struct.pack("<d", a) == struct.pack("<d", b) or (a != a and b != b)
 
 
+class Driven(Protocol):
+    """What `compare` drives: the step and the trace of the Controller API (Python or C++)."""
+
+    # Any: a sensor's reading is a number or an array by its type, as in the Controller API.
+    def step(self, sensors: Mapping[str, Any], mates: Mapping[str, Sequence[float]] | None) -> object: ...
+
+    def trace(self) -> Sequence[float]: ...
+
+
 class Stimulus:
     """The seeded random inputs of a model: `sensors()` and `mates()` give one cycle's worth."""
 
@@ -72,7 +86,8 @@ class Stimulus:
         self.public = [(s.name, s.type, s.range) for s in program.public]
         self.team_size = program.team_size
 
-    def _scalar(self, base: str, rng_: tuple[float, float] | None) -> Any:
+    def _scalar(self, base: str, rng_: tuple[float, float] | None) -> float:
+        """A random value of type `base` (int and bool are floats to mypy) within `rng_`."""
         r = self.rng
         if base == "bool":
             return r.random() < 0.5
@@ -85,20 +100,20 @@ class Stimulus:
             return r.choice((*SPECIALS, lo, hi))
         return r.uniform(lo, hi)
 
-    def _value(self, t, rng_):
+    def _value(self, t: Type, rng_: tuple[float, float] | None) -> Value:
         if not t.dims:
             return self._scalar(t.base, rng_)
         return self._array(t.base, t.dims, rng_)
 
-    def _array(self, base, dims, rng_):
+    def _array(self, base: str, dims: tuple[int, ...], rng_: tuple[float, float] | None) -> list[Value]:
         if len(dims) == 1:
             return [self._scalar(base, rng_) for _ in range(dims[0])]
         return [self._array(base, dims[1:], rng_) for _ in range(dims[0])]
 
-    def sensors(self) -> dict[str, Any]:
+    def sensors(self) -> dict[str, Value]:
         return {name: self._value(t, r) for name, t, r in self.sensors_of}
 
-    def mates(self) -> dict[str, list]:
+    def mates(self) -> dict[str, list[float]]:
         out = {}
         for name, t, r in self.public:
             n = self.rng.randint(0, self.team_size)
@@ -108,12 +123,12 @@ class Stimulus:
 
 def slot_names(program: ir.Program) -> list[str]:
     """The name of every entry of the trace vector: `phi`, `ir[3]`, `goalie.mode`, `m[1][2]`."""
-    names = []
+    names: list[str] = []
     for slot in program.trace_layout():
         if not slot.type.dims:
             names.append(slot.name)
             continue
-        index = [[]]
+        index: list[list[int]] = [[]]
         for d in slot.type.dims:
             index = [[*i, k] for i in index for k in range(d)]
         names += [slot.name + "".join(f"[{k}]" for k in i) for i in index]
@@ -121,7 +136,12 @@ def slot_names(program: ir.Program) -> list[str]:
 
 
 def compare(
-    program: ir.Program, python_ctl, cpp_ctl, cycles: int, seed: int, stop_after: int | None = None
+    program: ir.Program,
+    python_ctl: Driven,
+    cpp_ctl: Driven,
+    cycles: int,
+    seed: int,
+    stop_after: int | None = None,
 ) -> Report:
     """Drives two controllers (any objects with the Controller API) and compares their traces."""
     names = slot_names(program)
@@ -151,7 +171,9 @@ def compare(
     return report
 
 
-def verify(program: ir.Program, cycles: int = 1000, seed: int = 0, params: dict | None = None) -> Report:
+def verify(
+    program: ir.Program, cycles: int = 1000, seed: int = 0, params: Mapping[str, Scalar] | None = None
+) -> Report:
     """Generates, compiles and loads both targets of `program` and compares them for `cycles`."""
     from codegen.targets.cpp.controller import load_cpp_controller
     from codegen.targets.python import load_controller
