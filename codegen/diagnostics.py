@@ -8,12 +8,22 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass
 from enum import StrEnum
+from typing import TypedDict, Unpack
 
 
 class Severity(StrEnum):
     ERROR = "error"
     WARNING = "warning"
     INFO = "info"
+
+
+class Location(TypedDict, total=False):
+    """Where a diagnostic is: the location fields of `Diagnostic`, as keyword arguments."""
+
+    processor: str | None
+    state: str | None
+    line: int | None
+    column: int | None
 
 
 @dataclass(frozen=True, slots=True)
@@ -26,12 +36,12 @@ class Diagnostic:
     line: int | None = None
     column: int | None = None
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, str | int | None]:
         data = asdict(self)
         data["severity"] = str(self.severity)
         return data
 
-    def located(self, **where) -> Diagnostic:
+    def located(self, **where: Unpack[Location]) -> Diagnostic:
         """A copy with the given location fields filled in where they are still empty."""
         fields = {k: v for k, v in where.items() if getattr(self, k) is None}
         return self.__class__(**{**asdict(self), **fields}) if fields else self
@@ -53,15 +63,15 @@ class Diagnostic:
         return f"{self.severity} {self.code}: {self.message}{suffix}"
 
 
-def error(code: str, message: str, **where) -> Diagnostic:
+def error(code: str, message: str, **where: Unpack[Location]) -> Diagnostic:
     return Diagnostic(Severity.ERROR, code, message, **where)
 
 
-def warning(code: str, message: str, **where) -> Diagnostic:
+def warning(code: str, message: str, **where: Unpack[Location]) -> Diagnostic:
     return Diagnostic(Severity.WARNING, code, message, **where)
 
 
-def info(code: str, message: str, **where) -> Diagnostic:
+def info(code: str, message: str, **where: Unpack[Location]) -> Diagnostic:
     return Diagnostic(Severity.INFO, code, message, **where)
 
 

@@ -9,7 +9,7 @@ from typing import Any, TypeVar
 import yaml
 from pydantic import BaseModel, ValidationError
 
-from codegen.diagnostics import Diagnostic, error
+from codegen.diagnostics import Diagnostic, Location, error
 
 MAX_FILE_BYTES = 16 * 1024 * 1024
 
@@ -57,7 +57,7 @@ def validation_diagnostics(exc: ValidationError, source: str, data: Any = None) 
             # YAML 1.1 reads unquoted on/off/yes/no/true/false/null as booleans or null.
             message += f" ({err.get('input')!r} is how YAML reads an unquoted ON, OFF, YES, NO or NULL: quote the name)"
         name = _document_name(data, loc)
-        where = {}
+        where: Location = {}
         if name and loc[0] == "processors":
             where["processor"] = name
         elif name:
