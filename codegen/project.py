@@ -11,11 +11,14 @@ import importlib
 import json
 from collections.abc import Callable
 from pathlib import Path, PurePosixPath
-from typing import Any
+from typing import TYPE_CHECKING
 
 from codegen import __version__
 from codegen.ir import Program
 from codegen.targets import GeneratedFile
+
+if TYPE_CHECKING:  # the docs target imports this module
+    from codegen.targets.docs.diagram import Layout
 
 TARGETS = ("python", "cpp", "protocol", "docs", "monitor")
 
@@ -50,7 +53,9 @@ def renderer(target: str) -> Callable[..., list[GeneratedFile]]:
         if exc.name and exc.name.startswith(f"codegen.targets.{target}"):
             raise TargetError(f"target {target!r} is not available: {exc.name} is missing") from exc
         raise
-    return module.render
+    # `...`: the docs target takes the editor layout besides the program.
+    render: Callable[..., list[GeneratedFile]] = module.render
+    return render
 
 
 def expand(targets: list[str]) -> list[str]:
@@ -107,11 +112,11 @@ def with_header(program: Program, file: GeneratedFile) -> str:
     return text
 
 
-def render(program: Program, targets: list[str], *, layout: dict | None = None) -> list[GeneratedFile]:
+def render(program: Program, targets: list[str], *, layout: Layout | None = None) -> list[GeneratedFile]:
     """Every file of the given targets ("all" for every one), headers included, paths relative."""
     files: list[GeneratedFile] = []
     for target in expand(targets):
-        options: dict[str, Any] = {"layout": layout} if target == "docs" else {}
+        options: dict[str, Layout | None] = {"layout": layout} if target == "docs" else {}
         for f in renderer(target)(program, **options):
             files.append(GeneratedFile(f.path, with_header(program, f)))
     return files
@@ -124,7 +129,7 @@ def _inside(out: Path, rel: str) -> Path:
     return out.joinpath(*parts)
 
 
-def generate(program: Program, targets: list[str], out: Path, *, layout: dict | None = None) -> list[Path]:
+def generate(program: Program, targets: list[str], out: Path, *, layout: Layout | None = None) -> list[Path]:
     """Renders the targets and writes their files under `out` (created if needed); returns the paths."""
     files = render(program, targets, layout=layout)
     written = []

@@ -70,7 +70,7 @@ class ScheduleEntry:
     level: int | None
     reason: str
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, str | int | None]:
         return {"processor": self.processor, "kind": self.kind, "level": self.level}
 
 

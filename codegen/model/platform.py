@@ -20,6 +20,10 @@ REPOSITORY = Path(__file__).resolve().parents[2]
 PLATFORM_DIR = REPOSITORY / "platforms"
 
 
+# The targets that link a platform's own implementation files.
+ImplementationTarget = Literal["python", "cpp"]
+
+
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
@@ -63,10 +67,10 @@ class Platform(_Strict):
     sensors: list[SignalDecl] = []
     actuators: list[SignalDecl] = []
     functions: list[FunctionDecl] = []
-    implementations: dict[Literal["python", "cpp"], str] = {}
+    implementations: dict[ImplementationTarget, str] = {}
     source: Path | None = Field(default=None, exclude=True, description="the file it was read from")
 
-    def implementation_path(self, target: str) -> Path | None:
+    def implementation_path(self, target: ImplementationTarget) -> Path | None:
         rel = self.implementations.get(target)
         if rel is None or self.source is None:
             return None

@@ -9,12 +9,17 @@ for loops, ifs and derivatives, on the gmd-robot platform.
 from __future__ import annotations
 
 import random
+from typing import Any
+
+# A document or a part of one as plain data, the way YAML gives it and the checker validates it:
+# JSON values of mixed types, which callers index freely (Any, as the checker's input is).
+Data = dict[str, Any]
 
 _ACTUATORS = ("u", "w", "kick")
 _FLOAT_SENSORS = ("ball_angle", "ball_dist", "goal_opp_angle", "odo_x", "odo_y", "odo_phi")
 
 
-def _filter(i: int, rng: random.Random, earlier: list[str]) -> tuple[dict, list[dict]]:
+def _filter(i: int, rng: random.Random, earlier: list[str]) -> tuple[Data, list[Data]]:
     """Sensor filter i: writes sv{i} (float) and, every third one, an array sva{i}."""
     sensor = rng.choice(_FLOAT_SENSORS)
     prev = rng.sample(earlier, min(len(earlier), 2))
@@ -47,7 +52,7 @@ def _filter(i: int, rng: random.Random, earlier: list[str]) -> tuple[dict, list[
     return proc, states
 
 
-def synthetic_model(n_processors: int, seed: int = 0) -> dict:
+def synthetic_model(n_processors: int, seed: int = 0) -> Data:
     """A valid model document with about `n_processors` processors of all four kinds."""
     rng = random.Random(seed)
     n = max(n_processors, 4)
@@ -55,8 +60,8 @@ def synthetic_model(n_processors: int, seed: int = 0) -> dict:
     n_higher = max(1, round(n * 0.1))
     n_behaviors = max(1, (n - n_filters - n_higher) // 2)
 
-    states: list[dict] = []
-    processors: list[dict] = []
+    states: list[Data] = []
+    processors: list[Data] = []
     sensor_vars: list[str] = []
     for i in range(n_filters):
         proc, new = _filter(i, rng, sensor_vars)

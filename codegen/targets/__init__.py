@@ -4,6 +4,7 @@ Every target exposes `render(program) -> list[GeneratedFile]`; paths are relativ
 to the output folder the caller chooses.
 """
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from jinja2 import Environment, PackageLoader, StrictUndefined
@@ -19,7 +20,7 @@ class GeneratedFile:
     content: str
 
 
-def templates(package: str, autoescape=False) -> Environment:
+def templates(package: str, autoescape: bool | Callable[[str | None], bool] = False) -> Environment:
     """The Jinja environment of a target's `templates/` folder: every name defined (StrictUndefined),
     block tags on their own lines leave no blank lines, files end as their templates do."""
     return Environment(
@@ -35,7 +36,7 @@ def templates(package: str, autoescape=False) -> Environment:
 def nest(flat: list[str], dims: tuple[int, ...], brackets: str) -> str:
     """Literals of an array in row-major order, nested as `dims` with `brackets` ("[]" for Python,
     "{}" for C++): nest(["1", "2", "3", "4"], (2, 2), "[]") == "[[1, 2], [3, 4]]"."""
-    open_, close = brackets
+    open_, close = brackets[0], brackets[1]
     if len(dims) == 1:
         return open_ + ", ".join(flat) + close
     step = len(flat) // dims[0]

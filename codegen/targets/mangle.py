@@ -9,8 +9,11 @@ from __future__ import annotations
 
 import builtins
 import keyword
+from collections.abc import Sequence
 from functools import cache
 from pathlib import Path
+
+from codegen.ir import Static
 
 _PYTHON = frozenset(keyword.kwlist) | frozenset(keyword.softkwlist) | frozenset(dir(builtins))
 
@@ -220,7 +223,7 @@ def mangle(name: str) -> str:
     return "_k_" + name if name in reserved() else name
 
 
-def static_names(statics) -> dict[tuple[str, str], str]:
+def static_names(statics: Sequence[Static]) -> dict[tuple[str, str], str]:
     """Generated names of the statics (processor, name) -> `_s_PROC_NAME`, indexed if two would meet."""
     names = {(s.processor, s.name): f"_s_{s.processor}_{s.name}" for s in statics}
     if len(set(names.values())) != len(names):

@@ -8,7 +8,7 @@ temporaries are numbered the same way whichever language spells them.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from contextlib import contextmanager
 
 from codegen import ir
@@ -139,7 +139,8 @@ class Printer:
     # --- the walk ----------------------------------------------------------------------------
 
     def expr(self, e: ir.Expr) -> str:
-        return getattr(self, "_e_" + type(e).__name__)(e)
+        method: Callable[[ir.Expr], str] = getattr(self, "_e_" + type(e).__name__)
+        return method(e)
 
     def _e_Const(self, e: ir.Const) -> str:
         return self.literal(e.value, e.type)

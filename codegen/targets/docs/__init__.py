@@ -14,10 +14,12 @@ from markupsafe import Markup
 
 from codegen import __version__, ir
 from codegen.ir import Program
+from codegen.lang.types import Type
 from codegen.model.document import ProcessorKind, StateClass
 from codegen.project import with_header
 from codegen.targets import GeneratedFile, templates
 from codegen.targets.docs import diagram, latex, mathml
+from codegen.targets.docs.diagram import Layout
 from codegen.targets.protocol.layout import HEADER_SIZE
 from codegen.targets.protocol.layout import layout as protocol_layout
 
@@ -52,7 +54,7 @@ def _fence(code: str) -> str:
     return "`" * max(3, longest + 1)
 
 
-def _range(r) -> str:
+def _range(r: tuple[float, float] | None) -> str:
     return f"[{r[0]:g}, {r[1]:g}]" if r else ""
 
 
@@ -63,7 +65,7 @@ def _value(v: object) -> str:
     return repr(v) if isinstance(v, float) else str(v)
 
 
-def _initial(init, t=None) -> str:
+def _initial(init: ir.Const | tuple[ir.Const, ...] | None, t: Type | None = None) -> str:
     """The initial value of a state or static: zero (false) when none is given."""
     if init is None:
         return "false" if t is not None and t.base == "bool" else "0"
@@ -86,7 +88,7 @@ class ProcessorView:
     euler: list[tuple[str, Markup]] = field(default_factory=list)  # (LaTeX, MathML)
 
 
-def _context(program: Program, layout: dict | None) -> dict:
+def _context(program: Program, layout: Layout | None) -> dict[str, object]:
     reasons = {e.processor: (i, e.reason) for i, e in enumerate(program.schedule, 1)}
     readers: dict[str, list[str]] = {}
     for p in program.processors:
@@ -152,7 +154,7 @@ _html = _environment(autoescape=True)
 _markdown = _environment(autoescape=False)
 
 
-def render(program: Program, layout: dict | None = None) -> list[GeneratedFile]:
+def render(program: Program, layout: Layout | None = None) -> list[GeneratedFile]:
     """`index.html` and `model.md`; `layout` is the model's editor positions (processor -> [x, y])."""
     context = _context(program, layout)
     files = [

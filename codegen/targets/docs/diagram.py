@@ -9,12 +9,16 @@ the schedule (a read of a start-of-cycle or previous-cycle value) is dashed.
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
 from markupsafe import Markup, escape
 
 from codegen.ir import Program
 from codegen.model.document import ProcessorKind
+
+# The editor's positions of the processors it placed: processor -> [x, y].
+Layout = Mapping[str, Sequence[float]]
 
 BOX_H = 40
 ROW = 84
@@ -102,7 +106,7 @@ def _phase_columns(program: Program) -> dict[str, int]:
     return column
 
 
-def build(program: Program, layout: dict | None = None) -> tuple[dict[str, Node], list[Edge]]:
+def build(program: Program, layout: Layout | None = None) -> tuple[dict[str, Node], list[Edge]]:
     """The nodes with positions and the edges (grouped per writer/reader pair)."""
     layout = layout or {}
     nodes: dict[str, Node] = {}
@@ -140,8 +144,8 @@ def build(program: Program, layout: dict | None = None) -> tuple[dict[str, Node]
     for sp in program.superposition:
         for t in sp.terms:
             for name in (t.activation, t.target):
-                if states[name].writer:
-                    connect(states[name].writer, "superposition", name)
+                if writer := states[name].writer:
+                    connect(writer, "superposition", name)
         nodes.setdefault(f"actuator:{sp.actuator}", Node(f"actuator:{sp.actuator}", sp.actuator, "actuator"))
         connect("superposition", f"actuator:{sp.actuator}", sp.actuator)
     for n in nodes.values():
@@ -151,7 +155,7 @@ def build(program: Program, layout: dict | None = None) -> tuple[dict[str, Node]
     return nodes, [edges[k] for k in sorted(edges, key=lambda k: (nodes[k[0]].order, nodes[k[1]].order, k))]
 
 
-def _place(program: Program, nodes: dict[str, Node], layout: dict) -> None:
+def _place(program: Program, nodes: dict[str, Node], layout: Layout) -> None:
     column = _phase_columns(program)
     rows: dict[int, int] = {}
     boxes = [n for n in nodes.values() if not n.is_signal]
@@ -219,7 +223,7 @@ def _vertical(a: Node, b: Node) -> tuple[str, tuple[float, float]]:
     return d, ((x1 + x2) / 2 + 4, (y1 + y2) / 2)
 
 
-def svg(program: Program, layout: dict | None = None) -> Markup:
+def svg(program: Program, layout: Layout | None = None) -> Markup:
     """The inline SVG of the hypergraph; boxes link to the processors' sections (#p-NAME).
 
     Built from plain strings (Markup.format is slow at 1,000 processors): every name goes

@@ -52,7 +52,8 @@ def _paren(s: str) -> str:
 
 def identifier(name: str, indices: list[str] | tuple[str, ...] = (), *, dot: bool = False) -> str:
     """`a_keep` -> a_{\\mathrm{keep}}, `phi` -> \\varphi, `home_dist` -> \\mathit{home\\_dist}."""
-    base, _, sub = name.partition("_")
+    base, _, rest = name.partition("_")
+    sub: str | None = rest
     if base in GREEK:
         head, sub = _LATEX_GREEK[base], sub or None
     elif len(base) == 1 and sub:
@@ -94,7 +95,8 @@ def expr(e: ir.Expr) -> tuple[str, int]:
             return CONSTANTS[e.name], ATOM
         return identifier(e.name), ATOM
     if isinstance(e, ir.Index):
-        base, indices = e, []
+        base: ir.Expr = e
+        indices: list[str] = []
         while isinstance(base, ir.Index):
             indices.insert(0, expr(base.index)[0])
             base = base.base

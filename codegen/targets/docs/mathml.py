@@ -108,7 +108,8 @@ def expr(e: ir.Expr) -> tuple[str, int]:
             return CONSTANTS[e.name], ATOM
         return identifier(e.name), ATOM
     if isinstance(e, ir.Index):
-        base, indices = e, []
+        base: ir.Expr = e
+        indices: list[str] = []
         while isinstance(base, ir.Index):
             indices.insert(0, expr(base.index)[0])
             base = base.base
@@ -178,8 +179,9 @@ def _call(e: ir.Call) -> tuple[str, int]:
     return f"<mrow><mi>{escape(e.func)}</mi><mo>&#x2061;</mo>{_paren(inner)}</mrow>", ATOM
 
 
-def _piecewise(e: ir.Select) -> str:
+def _piecewise(select: ir.Select) -> str:
     rows = []
+    e: ir.Expr = select
     while isinstance(e, ir.Select):
         rows.append((expr(e.then)[0], "<mtext>if&#xA0;</mtext>" + expr(e.cond)[0]))
         e = e.otherwise

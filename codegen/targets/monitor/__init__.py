@@ -10,6 +10,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+from typing import NotRequired, TypedDict
 
 from jinja2 import Environment, PackageLoader, StrictUndefined
 
@@ -34,6 +35,27 @@ _env.filters["json_rows"] = lambda rows: (
 )
 
 
+# One trace slot as monitor.json describes it (functional form: "class" is a keyword).
+SlotEntry = TypedDict(
+    "SlotEntry",
+    {
+        "name": str,
+        "class": str,
+        "type": str,
+        "base": str,
+        "dims": list[int],
+        "unit": str | None,
+        "range": list[float | int | bool | str] | None,
+        "processor": str | None,
+        "offset": int,
+        "size": int,
+        "public": bool,
+        "doc": str | None,
+        "integrated": NotRequired[bool],
+    },
+)
+
+
 def _number(x: float | int | bool) -> float | int | bool | str:
     """JSON has no infinities: they (and NaN) are written as the strings "inf", "-inf", "nan"."""
     if isinstance(x, float) and not math.isfinite(x):
@@ -41,14 +63,14 @@ def _number(x: float | int | bool) -> float | int | bool | str:
     return x
 
 
-def describe(program: Program) -> list[dict]:
+def describe(program: Program) -> list[SlotEntry]:
     """One entry per trace slot, in trace order: what a decoder needs to know about it."""
     states = {s.name: s for s in program.states}
     statics = {st.qualified: st for st in program.statics}
     entries = []
     for slot in program.trace_layout():
         s = states.get(slot.name)
-        entry = {
+        entry: SlotEntry = {
             "name": slot.name,
             "class": slot.cls,
             "type": str(slot.type),
@@ -70,7 +92,7 @@ def describe(program: Program) -> list[dict]:
     return entries
 
 
-def layout_hash(slots: list[dict]) -> str:
+def layout_hash(slots: list[SlotEntry]) -> str:
     """16 hex digits of the sha256 of the slots' "name:type:offset" lines: equal hashes, equal traces."""
     text = "".join(f"{e['name']}:{e['type']}:{e['offset']}\n" for e in slots)
     return hashlib.sha256(text.encode()).hexdigest()[:16]

@@ -101,7 +101,10 @@ def layout(program: Program) -> ProtocolLayout:
 
 def vectors(lay: ProtocolLayout, count: int = 8) -> list[dict[str, Any]]:
     """Messages with their expected bytes: zeros, simple values, the extremes, then seeded random ones."""
-    extremes = {"float": [-0.0, 5e-324, 1.7976931348623157e308, -math.pi], "int": [-(2**31), 2**31 - 1]}
+    extremes: dict[str, list[float]] = {
+        "float": [-0.0, 5e-324, 1.7976931348623157e308, -math.pi],
+        "int": [-(2**31), 2**31 - 1],
+    }
     samples: list[tuple[int, int, dict[str, Any]]] = [
         (0, 0, {f.name: _zero(f.type) for f in lay.fields}),
         (1, 1, {f.name: {"float": 1.5, "int": 7, "bool": True}[f.type] for f in lay.fields}),

@@ -260,7 +260,7 @@ def load_controller(program: ir.Program) -> type:
         digest.update(f.path.encode() + b"\0" + f.content.encode() + b"\0")
     package = f"_dd_{module_name(program).strip('_')}_{digest.hexdigest()[:16]}"
     if package in sys.modules:
-        return importlib.import_module(f"{package}.{module_name(program)}").Controller
+        return _controller_class(package, program)
     folder = _cache_dir() / package
     if not folder.is_dir():
         tmp = Path(tempfile.mkdtemp(dir=_cache_dir()))
@@ -274,7 +274,15 @@ def load_controller(program: ir.Program) -> type:
     spec = importlib.util.spec_from_file_location(
         package, folder / "__init__.py", submodule_search_locations=[str(folder)]
     )
+    if spec is None or spec.loader is None:
+        raise ImportError(f"cannot import the generated package {folder}")
     pkg = importlib.util.module_from_spec(spec)
     sys.modules[package] = pkg
     spec.loader.exec_module(pkg)
-    return importlib.import_module(f"{package}.{module_name(program)}").Controller
+    return _controller_class(package, program)
+
+
+def _controller_class(package: str, program: ir.Program) -> type:
+    """The `Controller` class of the generated module of `program` in the imported `package`."""
+    controller: type = importlib.import_module(f"{package}.{module_name(program)}").Controller
+    return controller

@@ -7,6 +7,8 @@ Straight-line code over local variables: states, parameters and statics are loca
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+
 from codegen import ir
 from codegen.lang.types import Type
 from codegen.targets.printer import COMPARISONS, Printer, ident
@@ -174,7 +176,7 @@ class PythonPrinter(Printer):
 
     # --- statements --------------------------------------------------------------------------
 
-    def block(self, stmts, depth: int) -> list[str]:
+    def block(self, stmts: Iterable[ir.Stmt], depth: int) -> list[str]:
         return super().block(stmts, depth) or ["    " * depth + "pass"]
 
     def spell_assign(self, s: ir.Assign, name: str, value: str, pad: str) -> list[str]:
