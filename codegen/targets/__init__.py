@@ -6,10 +6,15 @@ to the output folder the caller chooses.
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 from jinja2 import Environment, PackageLoader, StrictUndefined
 
-__all__ = ["GeneratedFile", "templates"]
+__all__ = ["Context", "GeneratedFile", "templates"]
+
+# One entry of a template's context: names, literals, flags and nested entries, as the template
+# reads them (Any: Jinja looks values up by name at render time; StrictUndefined checks them).
+Context = dict[str, Any]
 
 
 @dataclass(frozen=True)

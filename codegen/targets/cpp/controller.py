@@ -21,7 +21,7 @@ from codegen import ir
 from codegen.model.document import StateClass
 from codegen.targets.cpp.build import build_library
 from codegen.targets.printer import parameter_value
-from codegen.targets.python import monitor_table
+from codegen.targets.python import MonitorEntry, monitor_table
 
 if TYPE_CHECKING:
     from typing_extensions import TypeIs
@@ -118,7 +118,7 @@ class CppController:
     PUBLIC: tuple[str, ...]
     PARAMETERS: dict[str, Scalar]
     TRACE_SIZE: int
-    MONITOR: list[dict[str, Any]]
+    MONITOR: list[MonitorEntry]
     INPUT_LAYOUT: tuple[tuple[str, int, int], ...]
     FAST: bool
     _SLOTS: dict[str, int]
@@ -183,8 +183,8 @@ class CppController:
         if self._lib.ddc_set(self._h, slot, (_D * n)(*flat), n) != 0:
             raise ValueError(f"cannot set slot {slot}")
 
-    # A sensor's reading is a number or (for an array) a sequence by its type, which a type cannot tie
-    # to its name: Any, as in the generated Python Controller (and numpy arrays pass as they are).
+    # Any: a reading is a number or (for an array sensor) a sequence by its sensor's type, which the
+    # loop below takes on trust rather than test each cycle; the generated Python Controller too.
     def step(
         self, sensors: Mapping[str, Any], mates: Mapping[str, Sequence[float]] | None = None
     ) -> dict[str, float]:

@@ -8,12 +8,10 @@ Each `_name(program, ...)` below gives one part of the template context as data;
 
 from __future__ import annotations
 
-from typing import Any
-
 from codegen import ir
 from codegen.model.document import StateClass
 from codegen.project import header_lines
-from codegen.targets import GeneratedFile, nest
+from codegen.targets import Context, GeneratedFile, nest
 from codegen.targets.comment import comment_lines
 from codegen.targets.cpp.environment import cstr, env, note
 from codegen.targets.cpp.printer import CppPrinter, cpp_type, float_literal, literal, zero
@@ -39,7 +37,7 @@ def _init_value(s: ir.State) -> str:
     return literal(s.init.value, s.type)
 
 
-def _variables(program: ir.Program, statics: dict[tuple[str, str], str]) -> list[dict[str, Any]]:
+def _variables(program: ir.Program, statics: dict[tuple[str, str], str]) -> list[Context]:
     """Every state, then every static: its member and initial value (trace order)."""
     out = [{"member": ident(s.name), "init": _init_value(s)} for s in program.states]
     for st in program.statics:
@@ -48,7 +46,7 @@ def _variables(program: ir.Program, statics: dict[tuple[str, str], str]) -> list
     return out
 
 
-def _member_groups(program: ir.Program, statics: dict[tuple[str, str], str]) -> list[dict[str, Any]]:
+def _member_groups(program: ir.Program, statics: dict[tuple[str, str], str]) -> list[Context]:
     """The members of `State` in groups, each under its comment: states by class, parameters, statics,
     the mates' values."""
 
@@ -88,7 +86,7 @@ def _member_groups(program: ir.Program, statics: dict[tuple[str, str], str]) -> 
     return groups
 
 
-def _processors(program: ir.Program, printer: CppPrinter) -> list[dict[str, Any]]:
+def _processors(program: ir.Program, printer: CppPrinter) -> list[Context]:
     """Each processor in schedule order with its statements printed (at depth 0, one text each)."""
     out = []
     for p in program.processors:
@@ -106,7 +104,7 @@ def _processors(program: ir.Program, printer: CppPrinter) -> list[dict[str, Any]
     return out
 
 
-def _integrations(program: ir.Program, statics: dict[tuple[str, str], str]) -> list[dict[str, Any]]:
+def _integrations(program: ir.Program, statics: dict[tuple[str, str], str]) -> list[Context]:
     return [
         {
             "name": it.name,
@@ -120,7 +118,7 @@ def _integrations(program: ir.Program, statics: dict[tuple[str, str], str]) -> l
     ]
 
 
-def _superposition(program: ir.Program) -> list[dict[str, Any]]:
+def _superposition(program: ir.Program) -> list[Context]:
     return [
         {
             "name": cstr(sp.actuator),

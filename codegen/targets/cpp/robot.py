@@ -2,12 +2,10 @@
 
 from __future__ import annotations
 
-from typing import Any
-
 from codegen import ir
 from codegen.model.document import StateClass
 from codegen.project import header_lines
-from codegen.targets import GeneratedFile
+from codegen.targets import Context, GeneratedFile
 from codegen.targets.comment import comment_lines
 from codegen.targets.cpp.environment import FLAGS, WARNINGS, cstr, env, note
 from codegen.targets.cpp.printer import cpp_type, float_literal
@@ -17,7 +15,7 @@ from codegen.targets.protocol.layout import layout
 __all__ = ["robot_files"]
 
 
-def _sensors(program: ir.Program) -> list[dict[str, Any]]:
+def _sensors(program: ir.Program) -> list[Context]:
     """The sensors with their place in the flat row of sensor values the platform fills."""
     sensors, offset = [], 0
     for s in program.states_of(StateClass.SENSOR):

@@ -87,7 +87,7 @@ class Stimulus:
         self.team_size = program.team_size
 
     def _scalar(self, base: str, rng_: tuple[float, float] | None) -> float:
-        """A random value of type `base` (int and bool are floats to mypy) within `rng_`."""
+        """A random value of type `base` (a bool, an int or a float) within `rng_`."""
         r = self.rng
         if base == "bool":
             return r.random() < 0.5

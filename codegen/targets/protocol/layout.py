@@ -12,8 +12,9 @@ import hashlib
 import math
 import random
 import struct
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import TypedDict
 
 from codegen.ir import Program
 from codegen.targets.mangle import mangle
@@ -73,7 +74,7 @@ class ProtocolLayout:
     def body_format(self) -> str:
         return "<" + "".join(f.code for f in self.fields)
 
-    def encode(self, robot_id: int, cycle: int, values: dict[str, Any]) -> bytes:
+    def encode(self, robot_id: int, cycle: int, values: Mapping[str, float]) -> bytes:
         """The reference encoding the test vectors are made with (the generated codecs must agree)."""
         body = []
         for f in self.fields:
@@ -99,13 +100,22 @@ def layout(program: Program) -> ProtocolLayout:
     return ProtocolLayout(version_of([(f.name, f.type) for f in fields]), offset, tuple(fields))
 
 
-def vectors(lay: ProtocolLayout, count: int = 8) -> list[dict[str, Any]]:
+class Message(TypedDict):
+    """A test vector: a message (header fields and values) with the bytes it encodes to, as hex."""
+
+    robot_id: int
+    cycle: int
+    values: dict[str, float]  # ints and bools as themselves (floats to a type checker)
+    hex: str
+
+
+def vectors(lay: ProtocolLayout, count: int = 8) -> list[Message]:
     """Messages with their expected bytes: zeros, simple values, the extremes, then seeded random ones."""
     extremes: dict[str, list[float]] = {
         "float": [-0.0, 5e-324, 1.7976931348623157e308, -math.pi],
         "int": [-(2**31), 2**31 - 1],
     }
-    samples: list[tuple[int, int, dict[str, Any]]] = [
+    samples: list[tuple[int, int, dict[str, float]]] = [
         (0, 0, {f.name: _zero(f.type) for f in lay.fields}),
         (1, 1, {f.name: {"float": 1.5, "int": 7, "bool": True}[f.type] for f in lay.fields}),
         (
@@ -119,7 +129,7 @@ def vectors(lay: ProtocolLayout, count: int = 8) -> list[dict[str, Any]]:
     ]
     rng = random.Random(lay.version)
     while len(samples) < count:
-        values: dict[str, Any] = {}
+        values: dict[str, float] = {}
         for f in lay.fields:
             if f.type == "float":
                 values[f.name] = rng.uniform(-1000.0, 1000.0)
@@ -131,5 +141,5 @@ def vectors(lay: ProtocolLayout, count: int = 8) -> list[dict[str, Any]]:
     return [{"robot_id": r, "cycle": c, "values": v, "hex": lay.encode(r, c, v).hex()} for r, c, v in samples]
 
 
-def _zero(t: str) -> Any:
+def _zero(t: str) -> float:
     return {"float": 0.0, "int": 0, "bool": False}[t]

@@ -18,12 +18,12 @@ import shutil
 import sys
 import tempfile
 from pathlib import Path
-from typing import Any
+from typing import TypedDict
 
 from codegen import ir
 from codegen.model.document import StateClass
 from codegen.project import header_lines
-from codegen.targets import GeneratedFile, nest, templates
+from codegen.targets import Context, GeneratedFile, nest, templates
 from codegen.targets.comment import comment_lines
 from codegen.targets.mangle import static_names
 from codegen.targets.printer import derivative_name, ident, parameter_value
@@ -70,10 +70,25 @@ def _extensions(program: ir.Program) -> list[dict[str, str]]:
     return out
 
 
-def monitor_table(program: ir.Program) -> list[dict[str, Any]]:
+# One trace slot of a controller's MONITOR table (functional form: "class" is a keyword).
+MonitorEntry = TypedDict(
+    "MonitorEntry",
+    {
+        "name": str,
+        "class": str,
+        "type": str,
+        "unit": str | None,
+        "range": list[float] | None,
+        "processor": str | None,
+        "offset": int,
+    },
+)
+
+
+def monitor_table(program: ir.Program) -> list[MonitorEntry]:
     """Every trace slot: name, class, type, unit, range, processor, offset (JSON-able)."""
     by_name = {s.name: s for s in program.states}
-    monitor = []
+    monitor: list[MonitorEntry] = []
     for slot in program.trace_layout():
         s = by_name.get(slot.name)
         monitor.append(
@@ -90,7 +105,7 @@ def monitor_table(program: ir.Program) -> list[dict[str, Any]]:
     return monitor
 
 
-def _variables(program: ir.Program, statics: dict[tuple[str, str], str]) -> list[dict[str, Any]]:
+def _variables(program: ir.Program, statics: dict[tuple[str, str], str]) -> list[Context]:
     """Every state, then every static: attribute name, type and initial value (trace order)."""
     out = [
         {"attr": ident(s.name), "base": s.type.base, "dims": s.type.dims, "init": _init_value(s)}
@@ -109,7 +124,7 @@ def _variables(program: ir.Program, statics: dict[tuple[str, str], str]) -> list
     return out
 
 
-def _sensors(program: ir.Program) -> list[dict[str, Any]]:
+def _sensors(program: ir.Program) -> list[Context]:
     return [
         {"name": s.name, "attr": ident(s.name), "conv": _CONV[s.type.base], "dims": s.type.dims}
         for s in program.states_of(StateClass.SENSOR)
@@ -133,7 +148,7 @@ def _loads(program: ir.Program, statics: dict[tuple[str, str], str]) -> list[dic
     return loads
 
 
-def _processors(program: ir.Program, printer: PythonPrinter) -> list[dict[str, Any]]:
+def _processors(program: ir.Program, printer: PythonPrinter) -> list[Context]:
     """Each processor in schedule order with its statements printed (at depth 0, one text each)."""
     out = []
     for p in program.processors:
@@ -151,7 +166,7 @@ def _processors(program: ir.Program, printer: PythonPrinter) -> list[dict[str, A
     return out
 
 
-def _integrations(program: ir.Program, statics: dict[tuple[str, str], str]) -> list[dict[str, Any]]:
+def _integrations(program: ir.Program, statics: dict[tuple[str, str], str]) -> list[Context]:
     return [
         {
             "var": statics[(it.processor, it.name)] if it.kind == "static" else ident(it.name),
@@ -163,7 +178,7 @@ def _integrations(program: ir.Program, statics: dict[tuple[str, str], str]) -> l
     ]
 
 
-def _superposition(program: ir.Program) -> list[dict[str, Any]]:
+def _superposition(program: ir.Program) -> list[Context]:
     return [
         {
             "name": sp.actuator,
@@ -175,7 +190,7 @@ def _superposition(program: ir.Program) -> list[dict[str, Any]]:
     ]
 
 
-def _constants(program: ir.Program, statics: dict[tuple[str, str], str]) -> dict[str, Any]:
+def _constants(program: ir.Program, statics: dict[tuple[str, str], str]) -> Context:
     """The class constants of `Controller` (MODEL .. MONITOR, the slot tables)."""
     slots = {s.name: (ident(s.name), s.type.base, s.type.dims) for s in program.states}
     slots |= {
