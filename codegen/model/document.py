@@ -46,6 +46,7 @@ Name = Annotated[str, AfterValidator(_check_name)]
 PlatformName = Annotated[str, AfterValidator(_check_platform_name)]
 TypeSpec = Annotated[str, AfterValidator(_check_type)]
 Scalar = bool | int | float
+# An initial value: a scalar or a list (Any: the checker matches its elements against the state's type).
 Value = Scalar | list[Any]
 
 
@@ -126,6 +127,7 @@ class ModelDocument(_Strict):
     dd: Literal[1] = Field(description="format version")
     name: Name
     doc: str | None = Field(default=None, max_length=20000)
+    # Any: an inline platform is plain data here; the checker validates it as a `Platform`.
     platform: PlatformName | dict[str, Any] = Field(
         description="a platform name (platforms/NAME.yaml) or an inline mapping"
     )

@@ -24,6 +24,7 @@ class LoadError(Exception):
         super().__init__("\n".join(d.message for d in diagnostics))
 
 
+# Any below: a document before validation is whatever YAML or JSON gives (pydantic's locations too).
 def location(loc: tuple[Any, ...]) -> str:
     """('processors', 3, 'kind') -> 'processors[3].kind'."""
     out = ""

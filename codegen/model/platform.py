@@ -36,6 +36,7 @@ class SignalDecl(_Strict):
     unit: str | None = None
     range: tuple[float, float] | None = None
     doc: str | None = None
+    # Any: each sensor's simulator model reads its own parameters (sim/platform.py).
     sim: dict[str, Any] | None = Field(default=None, description="simulator parameters (mounts, noise, ...)")
 
     @property
