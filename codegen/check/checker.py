@@ -91,12 +91,13 @@ class Checker:
 
     def check(self, data: Any, *, source: str = "model", base_dir: Path | None = None) -> CheckResult:
         """Checks a model document (plain data as read from YAML/JSON); never raises for bad input."""
-        try:
-            document = validate(ModelDocument, data, source)
-        except LoadError as exc:
-            self._last = None
-            return CheckResult(exc.diagnostics)
-        return self.check_model(document, base_dir=base_dir, revision=lambda: content_hash(data))
+        with _collector_paused():  # validation allocates a model object per state and processor
+            try:
+                document = validate(ModelDocument, data, source)
+            except LoadError as exc:
+                self._last = None
+                return CheckResult(exc.diagnostics)
+            return self.check_model(document, base_dir=base_dir, revision=lambda: content_hash(data))
 
     def check_model(
         self,
@@ -112,8 +113,11 @@ class Checker:
         self._last = run
 
         def build() -> ir.Program:
-            rev = revision() if revision else content_hash(document.model_dump(by_alias=True, mode="json"))
-            return run.program(rev)
+            with _collector_paused():
+                rev = (
+                    revision() if revision else content_hash(document.model_dump(by_alias=True, mode="json"))
+                )
+                return run.program(rev)
 
         return CheckResult(run.diagnostics, run.schedule, document, build)
 

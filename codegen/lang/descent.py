@@ -11,17 +11,20 @@ from __future__ import annotations
 
 import re
 from bisect import bisect_right
+from itertools import accumulate, chain
 from operator import itemgetter
 
 from codegen.lang import ast
 
 _MAX_NESTING = 48  # recursion of this reader (parentheses, unary operators, ?:, statements)
 
-# One match per token: what grammar.lark ignores (WS, then COMMENT and BLOCK_COMMENT each with
-# the WS after it), then the token: a name or keyword, an operator, a number (FLOAT before INT,
-# as lark orders them), the end, or a character that starts no token (the reader declines there).
+# One match per token, two groups: what grammar.lark ignores (WS, then COMMENT and BLOCK_COMMENT
+# each with the WS after it), then the token: a name or keyword, an operator, a number (FLOAT
+# before INT, as lark orders them), the end, or a character that starts no token (the reader
+# declines there). The two groups of all matches together spell the code, so the offset of each
+# token is a running sum of their lengths.
 _TOKEN = re.compile(
-    r"[ \t\f\r\n]*(?:(?://[^\n]*|/\*[\s\S]*?\*/)[ \t\f\r\n]*)*"
+    r"([ \t\f\r\n]*(?:(?://[^\n]*|/\*[\s\S]*?\*/)[ \t\f\r\n]*)*)"
     r"([A-Za-z_][A-Za-z0-9_]*"
     r"|[-+*/%=!<>]=|[(){}\[\];,*/%<>=!?:']|\+\+?|--?|&&|\|\|"
     r"|(?:\d+\.\d*|\.\d+)(?:[eE][+-]?\d+)?|\d+[eE][+-]?\d+|\d+|\."
@@ -51,6 +54,25 @@ def _kind(text: str) -> str:
     if first == "." or first.isdecimal():  # \d is a Unicode decimal digit, in lark too
         return "INT" if text.isdecimal() else "FLOAT"
     return "BAD"
+
+
+class _Kinds(dict[str, str]):
+    """The kind of each token text seen so far, so that a body's kinds are one lookup per token.
+
+    Names and numbers repeat from body to body; the table starts again when it grows large.
+    """
+
+    LIMIT = 100_000
+
+    def __missing__(self, text: str) -> str:
+        if len(self) > self.LIMIT:
+            self.clear()
+            self.update(_SPELLED)
+        kind = self[text] = _kind(text)
+        return kind
+
+
+_KINDS = _Kinds(_SPELLED)
 
 
 _ASSIGN_OPS = frozenset(("=", "+=", "-=", "*=", "/=", "%="))
@@ -97,11 +119,11 @@ class _Reader:
     """One body's tokens and a cursor over them; each method reads one rule of grammar.lark."""
 
     def __init__(self, code: str):
-        # The matches are kept, not their offsets: only the tokens that start a node need one.
-        self.code = code
-        self.matches = list(_TOKEN.finditer(code))
-        self.texts = list(map(itemgetter(1), self.matches))
-        self.kinds = [_SPELLED.get(text) or _kind(text) for text in self.texts]
+        pieces = _TOKEN.findall(code)  # (ignored text, token) pairs
+        self.texts = list(map(itemgetter(1), pieces))
+        self.kinds = list(map(_KINDS.__getitem__, self.texts))
+        # Offsets after each piece; every other one is where a token starts.
+        self.starts = list(accumulate(map(len, chain.from_iterable(pieces))))[::2]
         self.newlines = [m.start() for m in _NEWLINE.finditer(code)]
         self.i = 0
         self.nesting = 0
@@ -116,11 +138,11 @@ class _Reader:
         self.i = i + 1
         return i
 
-    def _at(self, i: int) -> dict:
-        """The line and column of token i, as the keyword arguments of a node."""
-        start = self.matches[i].start(1)
+    def _at(self, i: int) -> tuple[int, int]:
+        """The line and column of token i."""
+        start = self.starts[i]
         line = bisect_right(self.newlines, start)
-        return {"line": line + 1, "column": start - (self.newlines[line - 1] if line else -1)}
+        return line + 1, start - (self.newlines[line - 1] if line else -1)
 
     def _name(self) -> int:
         return self._expect("NAME")
@@ -131,8 +153,7 @@ class _Reader:
         op = self.kinds[i][0]
         self.kinds[i : i + 1] = [op, op]
         self.texts[i : i + 1] = [op, op]
-        # The second operator's match: the token that starts one character later.
-        self.matches.insert(i + 1, _TOKEN.match(self.code, self.matches[i].start(1) + 1))
+        self.starts.insert(i + 1, self.starts[i] + 1)
         return op
 
     def _enter(self) -> None:
@@ -168,7 +189,8 @@ class _Reader:
             self.i += 1
             self._expect(";")
             cls = ast.Break if kind == "break" else ast.Continue
-            node = cls(**self._at(i))
+            line, column = self._at(i)
+            node = cls(line=line, column=column)
         elif kind == ";":
             self.i += 1
             node = ast.Block([], line=0, column=0)
@@ -197,13 +219,9 @@ class _Reader:
             self.i += 1
             init = self.expr()
         self._expect(";")
+        line, column = self._at(first)
         node = ast.Decl(
-            static,
-            self.texts[base],
-            tuple(dims),
-            self.texts[name],
-            init,
-            **self._at(first),
+            static, self.texts[base], tuple(dims), self.texts[name], init, line=line, column=column
         )
         return _nested(node, init.depth if init is not None else 0)
 
@@ -217,7 +235,8 @@ class _Reader:
             self._expect("]")
             indices.append(index)
             depth = max(depth, index.depth)
-        node = ast.LValue(self.texts[i], indices, **self._at(i))
+        line, column = self._at(i)
+        node = ast.LValue(self.texts[i], indices, line=line, column=column)
         return _nested(node, depth)
 
     def _assign_or_deriv(self) -> ast.Node:
@@ -287,6 +306,7 @@ class _Reader:
             raise _Declined
         self._expect(")")
         body = self.stmt()
+        line, column = self._at(var)
         node = ast.For(
             declares,
             self.texts[var],
@@ -296,7 +316,8 @@ class _Reader:
             step_op,
             step,
             body,
-            **self._at(var),
+            line=line,
+            column=column,
         )
         depth = max(start.depth, cond.depth, body.depth, step.depth if step is not None else 0)
         return _nested(node, depth)
@@ -354,7 +375,8 @@ class _Reader:
             self.i = i + 1
             operand = self._unary()
             self.nesting -= 1
-            node = ast.Unary(op, operand, **self._at(i))
+            line, column = self._at(i)
+            node = ast.Unary(op, operand, line=line, column=column)
             return _nested(node, operand.depth)
         node = self._atom()
         while self.kinds[self.i] == "[":
@@ -370,25 +392,26 @@ class _Reader:
         i = self.i
         kind = self.kinds[i]
         self.i = i + 1
-        if kind == "NAME" or kind in _OPERAND_NAMES:
-            if self.kinds[i + 1] == "(":
-                return self._call(i)
-            return ast.Name(self.texts[i], **self._at(i))
-        if kind == "FLOAT":
-            text = self.texts[i]
-            return ast.Number(float(text), text, **self._at(i))
-        if kind == "INT":
-            text = self.texts[i]
-            return ast.Number(int(text), text, **self._at(i))
         if kind == "(":
             node = self.expr()
             self._expect(")")
             return node
+        if (kind == "NAME" or kind in _OPERAND_NAMES) and self.kinds[i + 1] == "(":
+            return self._call(i)
+        line, column = self._at(i)
+        if kind == "NAME" or kind in _OPERAND_NAMES:
+            return ast.Name(self.texts[i], line=line, column=column)
+        if kind == "FLOAT":
+            text = self.texts[i]
+            return ast.Number(float(text), text, line=line, column=column)
+        if kind == "INT":
+            text = self.texts[i]
+            return ast.Number(int(text), text, line=line, column=column)
         if kind == "true" or kind == "false":
-            return ast.Bool(kind == "true", **self._at(i))
+            return ast.Bool(kind == "true", line=line, column=column)
         if kind == "mates":
             self._expect(".")
-            return ast.Mates(self.texts[self._name()], **self._at(i))
+            return ast.Mates(self.texts[self._name()], line=line, column=column)
         raise _Declined
 
     def _call(self, func: int) -> ast.Call:
@@ -400,5 +423,6 @@ class _Reader:
                 self.i += 1
                 args.append(self.expr())
         self._expect(")")
-        node = ast.Call(self.texts[func], args, **self._at(func))
+        line, column = self._at(func)
+        node = ast.Call(self.texts[func], args, line=line, column=column)
         return _nested(node, max((a.depth for a in args), default=0))
