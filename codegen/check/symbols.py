@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from codegen import ir
 from codegen.diagnostics import Diagnostic, error
 from codegen.lang.elaborate import Environment
-from codegen.lang.types import BOOL, FLOAT, INT, Type, parse_type
+from codegen.lang.types import BOOL, FLOAT, INT, Type, canonical, parse_type
 from codegen.model.document import ModelDocument, StateClass
 from codegen.model.platform import Platform
 
@@ -145,7 +145,7 @@ def init_const(init, t: Type) -> ir.Const | tuple[ir.Const, ...] | None:
     """The IR constant(s) of a checked initial value; arrays get one per element."""
     if init is None:
         return None
-    base = Type(t.base)
+    base = canonical(t.base, ())
 
     def c(v):
         return ir.Const(base, float(v) if t.base == "float" else v)

@@ -11,20 +11,17 @@ from __future__ import annotations
 
 import re
 from bisect import bisect_right
-from itertools import accumulate, chain
 from operator import itemgetter
 
 from codegen.lang import ast
 
 _MAX_NESTING = 48  # recursion of this reader (parentheses, unary operators, ?:, statements)
 
-# One match per token, two groups: what grammar.lark ignores (WS, then COMMENT and BLOCK_COMMENT
-# each with the WS after it), then the token: a name or keyword, an operator, a number (FLOAT
-# before INT, as lark orders them), the end, or a character that starts no token (the reader
-# declines there). The two groups of all matches together spell the code, so the offset of each
-# token is a running sum of their lengths.
+# One match per token: what grammar.lark ignores (WS, then COMMENT and BLOCK_COMMENT each with
+# the WS after it), then the token: a name or keyword, an operator, a number (FLOAT before INT,
+# as lark orders them), the end, or a character that starts no token (the reader declines there).
 _TOKEN = re.compile(
-    r"([ \t\f\r\n]*(?:(?://[^\n]*|/\*[\s\S]*?\*/)[ \t\f\r\n]*)*)"
+    r"[ \t\f\r\n]*(?:(?://[^\n]*|/\*[\s\S]*?\*/)[ \t\f\r\n]*)*"
     r"([A-Za-z_][A-Za-z0-9_]*"
     r"|[-+*/%=!<>]=|[(){}\[\];,*/%<>=!?:']|\+\+?|--?|&&|\|\|"
     r"|(?:\d+\.\d*|\.\d+)(?:[eE][+-]?\d+)?|\d+[eE][+-]?\d+|\d+|\."
@@ -54,25 +51,6 @@ def _kind(text: str) -> str:
     if first == "." or first.isdecimal():  # \d is a Unicode decimal digit, in lark too
         return "INT" if text.isdecimal() else "FLOAT"
     return "BAD"
-
-
-class _Kinds(dict[str, str]):
-    """The kind of each token text seen so far, so that a body's kinds are one lookup per token.
-
-    Names and numbers repeat from body to body; the table starts again when it grows large.
-    """
-
-    LIMIT = 100_000
-
-    def __missing__(self, text: str) -> str:
-        if len(self) > self.LIMIT:
-            self.clear()
-            self.update(_SPELLED)
-        kind = self[text] = _kind(text)
-        return kind
-
-
-_KINDS = _Kinds(_SPELLED)
 
 
 _ASSIGN_OPS = frozenset(("=", "+=", "-=", "*=", "/=", "%="))
@@ -119,11 +97,11 @@ class _Reader:
     """One body's tokens and a cursor over them; each method reads one rule of grammar.lark."""
 
     def __init__(self, code: str):
-        pieces = _TOKEN.findall(code)  # (ignored text, token) pairs
-        self.texts = list(map(itemgetter(1), pieces))
-        self.kinds = list(map(_KINDS.__getitem__, self.texts))
-        # Offsets after each piece; every other one is where a token starts.
-        self.starts = list(accumulate(map(len, chain.from_iterable(pieces))))[::2]
+        # The matches are kept, not their offsets: only the tokens that start a node need one.
+        self.code = code
+        self.matches = list(_TOKEN.finditer(code))
+        self.texts = list(map(itemgetter(1), self.matches))
+        self.kinds = [_SPELLED.get(text) or _kind(text) for text in self.texts]
         self.newlines = [m.start() for m in _NEWLINE.finditer(code)]
         self.i = 0
         self.nesting = 0
@@ -140,7 +118,7 @@ class _Reader:
 
     def _at(self, i: int) -> tuple[int, int]:
         """The line and column of token i."""
-        start = self.starts[i]
+        start = self.matches[i].start(1)
         line = bisect_right(self.newlines, start)
         return line + 1, start - (self.newlines[line - 1] if line else -1)
 
@@ -153,7 +131,8 @@ class _Reader:
         op = self.kinds[i][0]
         self.kinds[i : i + 1] = [op, op]
         self.texts[i : i + 1] = [op, op]
-        self.starts.insert(i + 1, self.starts[i] + 1)
+        # The second operator's match: the token that starts one character later.
+        self.matches.insert(i + 1, _TOKEN.match(self.code, self.matches[i].start(1) + 1))
         return op
 
     def _enter(self) -> None:

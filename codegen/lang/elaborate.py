@@ -14,7 +14,7 @@ from codegen import ir
 from codegen.diagnostics import Diagnostic, error
 from codegen.ir import RefKind
 from codegen.lang import ast, builtins
-from codegen.lang.types import BOOL, FLOAT, INT, Type
+from codegen.lang.types import BOOL, FLOAT, INT, Type, canonical
 from codegen.model.document import StateClass
 from codegen.model.names import CONSTANTS
 
@@ -118,14 +118,16 @@ class Elaborator:
 
     def _reference(self, node: ast.Name) -> ir.Expr:
         name = node.id
-        var = self._lookup_var(name)
+        var = self.visible.get(name)
         if var is not None:
             return ir.Ref(var.type, var.kind, name)
-        if name in self.env.states:
+        state = self.env.states.get(name)
+        if state is not None:
             self.out.reads.setdefault(name, (node.line, node.column))
-            return ir.Ref(self.env.states[name][1], RefKind.STATE, name)
-        if name in self.env.parameters:
-            return ir.Ref(self.env.parameters[name], RefKind.PARAM, name)
+            return ir.Ref(state[1], RefKind.STATE, name)
+        parameter = self.env.parameters.get(name)
+        if parameter is not None:
+            return ir.Ref(parameter, RefKind.PARAM, name)
         if name in _CONST_TYPES:
             return ir.Ref(_CONST_TYPES[name], RefKind.CONST, name)
         self._unknown(name, node)
@@ -246,21 +248,23 @@ class Elaborator:
         return operand if node.op == "+" else ir.Unary(operand.type, "neg", operand)
 
     def _expr_Binary(self, node: ast.Binary) -> ir.Expr:
+        op = node.op
         left, right = self.expr(node.left), self.expr(node.right)
-        if node.op in _LOGIC:
-            what = f"an operand of {node.op!r}"
+        if op in _LOGIC:
+            what = f"an operand of {op!r}"
             left = self._as_bool(left, node.left, what)
             right = self._as_bool(right, node.right, what)
-            return ir.Binary(BOOL, _LOGIC[node.op], left, right)
-        if node.op in ("==", "!=") and left.type == BOOL and right.type == BOOL:
-            return ir.Binary(BOOL, _COMPARE[node.op], left, right)
-        left = self._numeric(left, node.left, node.op)
-        right = self._numeric(right, node.right, node.op)
+            return ir.Binary(BOOL, _LOGIC[op], left, right)
+        if (op == "==" or op == "!=") and left.type == BOOL and right.type == BOOL:
+            return ir.Binary(BOOL, _COMPARE[op], left, right)
+        if not (left.type.is_numeric and right.type.is_numeric):
+            self._numeric(left, node.left, op)
+            self._numeric(right, node.right, op)
         if left.type != right.type:
             left, right = self._as_float(left), self._as_float(right)
-        if node.op in _COMPARE:
-            return ir.Binary(BOOL, _COMPARE[node.op], left, right)
-        return ir.Binary(left.type, _ARITH[node.op], left, right)
+        if op in _COMPARE:
+            return ir.Binary(BOOL, _COMPARE[op], left, right)
+        return ir.Binary(left.type, _ARITH[op], left, right)
 
     def _expr_Conditional(self, node: ast.Conditional) -> ir.Expr:
         cond = self._as_bool(self.expr(node.cond), node.cond, "the condition of '?:'")
@@ -371,7 +375,7 @@ class Elaborator:
 
     def _static(self, node: ast.Decl) -> None:
         try:
-            t = Type(node.base, node.dims)
+            t = canonical(node.base, node.dims)
             init = None
             if node.init is not None:
                 if t.is_array:
@@ -393,7 +397,7 @@ class Elaborator:
             self._fail(
                 "E134", "static variables are declared at the top of the code, outside any block", node
             )
-        t = Type(node.base, node.dims)
+        t = canonical(node.base, node.dims)
         init = None
         if node.init is not None:
             init = self._coerce(self.expr(node.init), t, node.init, f"local {node.name!r}")

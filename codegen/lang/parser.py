@@ -8,7 +8,7 @@ same trees faster. Parses are cached by code text, so a re-check after one edit 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache, lru_cache
 from pathlib import Path
 
 from lark import Lark, Token, Transformer, v_args
@@ -169,8 +169,12 @@ class _Builder(Transformer):
         return ast.Program(list(stmts), line=1, column=1)
 
 
-_GRAMMAR = (Path(__file__).parent / "grammar.lark").read_text()
-_PARSER = Lark(_GRAMMAR, parser="lalr", lexer="contextual", transformer=_Builder(), maybe_placeholders=True)
+@cache
+def _grammar_parser() -> Lark:
+    """Lark's LALR parser of grammar.lark, built on first use: building it takes about as long as
+    reading a few hundred bodies, and well-formed code never needs it."""
+    grammar = (Path(__file__).parent / "grammar.lark").read_text()
+    return Lark(grammar, parser="lalr", lexer="contextual", transformer=_Builder(), maybe_placeholders=True)
 
 
 @dataclass(frozen=True, slots=True)
@@ -231,7 +235,7 @@ def parse(code: str) -> ParseResult:
 def parse_by_grammar(code: str) -> ParseResult:
     """Parses with lark from grammar.lark: the reference reader, and the one that explains errors."""
     try:
-        return ParseResult(_PARSER.parse(code), ())
+        return ParseResult(_grammar_parser().parse(code), ())
     except _TooDeep as exc:
         return ParseResult(
             None,

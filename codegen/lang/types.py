@@ -17,10 +17,22 @@ _TYPE = re.compile(r"^\s*(float|int|bool)\s*((?:\[\s*\d+\s*\]\s*)*)$")
 _DIM = re.compile(r"\[\s*(\d+)\s*\]")
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(frozen=True, slots=True, eq=False)
 class Type:
     base: str
     dims: tuple[int, ...] = ()
+
+    def __eq__(self, other: object) -> bool:
+        # The checker compares types in every expression it types; most are the shared
+        # instances of `canonical`, so identity answers first.
+        if self is other:
+            return True
+        if not isinstance(other, Type):
+            return NotImplemented
+        return self.base == other.base and self.dims == other.dims
+
+    def __hash__(self) -> int:
+        return hash((self.base, self.dims))
 
     @property
     def is_array(self) -> bool:
@@ -33,7 +45,7 @@ class Type:
     @property
     def element(self) -> Type:
         """The type one index away: float[3][4] -> float[4]."""
-        return Type(self.base, self.dims[1:])
+        return canonical(self.base, self.dims[1:])
 
     @property
     def size(self) -> int:
@@ -47,9 +59,15 @@ class Type:
         return self.base + "".join(f"[{d}]" for d in self.dims)
 
 
-FLOAT = Type("float")
-INT = Type("int")
-BOOL = Type("bool")
+@lru_cache(maxsize=4096)
+def canonical(base: str, dims: tuple[int, ...]) -> Type:
+    """The shared instance of a type: equal types built through here are one object."""
+    return Type(base, dims)
+
+
+FLOAT = canonical("float", ())
+INT = canonical("int", ())
+BOOL = canonical("bool", ())
 
 
 @lru_cache(maxsize=4096)
@@ -59,7 +77,7 @@ def parse_type(text: str) -> Type:
     if not m:
         raise ValueError(f"expected a type such as float, int, bool, float[8] or float[3][3], got {text!r}")
     dims = tuple(int(d) for d in _DIM.findall(m.group(2)))
-    t = Type(m.group(1), dims)
+    t = canonical(m.group(1), dims)
     if any(d == 0 for d in dims):
         raise ValueError(f"array dimensions must be at least 1 in {text!r}")
     if t.size > MAX_ARRAY_ELEMENTS:
