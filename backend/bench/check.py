@@ -2,7 +2,7 @@
 
 Targets (issue 14): for a 1,000-processor model a full cold check under 300 ms and a re-check
 after editing one processor's code under 10 ms, growing linearly to 5,000 processors. Cold means
-nothing parsed or elaborated before: the parse cache is cleared and the checker is new. The edit
+nothing parsed or elaborated before: the checker is new (it holds every cache of bodies). The edit
 goes through `Checker.edit_code`, the path the editor's live validation takes; a re-check of the
 whole edited document is reported too.
 """
@@ -16,7 +16,6 @@ import sys
 import time
 
 from codegen.check import Checker
-from codegen.lang.parser import parse
 from codegen.model.synthetic import synthetic_model
 
 SIZES = (100, 1000, 5000)
@@ -24,8 +23,7 @@ SIZES = (100, 1000, 5000)
 
 def measure(n: int, repeats: int = 9) -> dict:
     doc = synthetic_model(n)
-    parse.cache_clear()  # cold: nothing parsed yet
-    checker = Checker()
+    checker = Checker()  # cold: nothing parsed or elaborated yet
     t = time.perf_counter()
     result = checker.check(doc)
     cold = time.perf_counter() - t

@@ -72,14 +72,18 @@ class _LRU(OrderedDict):
         super().__init__()
         self.size = size
 
-    def get_or(self, key, make):
-        if key in self:
+    def find(self, key):
+        """The value of key, now the most recently used, or None."""
+        value = self.get(key)
+        if value is not None:
             self.move_to_end(key)
-            return self[key]
-        value = self[key] = make()
+        return value
+
+    def store(self, key, value) -> None:
+        self[key] = value
+        self.move_to_end(key)
         if len(self) > self.size:
             self.popitem(last=False)
-        return value
 
 
 class Checker:
@@ -166,13 +170,25 @@ class Checker:
         return self._last.doc if self._last is not None else None
 
     def elaboration(self, code: str, env: Environment, env_key: str, processor: str) -> Elaboration:
-        def make() -> Elaboration:
-            parsed = parse(code)
-            if parsed.program is None:
-                return Elaboration(diagnostics=[d.located(processor=processor) for d in parsed.diagnostics])
-            return elaborate(parsed.program, env, processor)
-
-        return self._elaborations.get_or((code, env_key, processor), make)
+        """One processor's body elaborated in `env`, reused while the code and what it looks up in
+        the environment stay the same (so a new state re-elaborates only the bodies naming it)."""
+        key = (code, processor)
+        known = self._elaborations.find(key)
+        if known is not None:
+            known_key, elab = known
+            if known_key == env_key:
+                return elab
+            if elab.holds_in(env):
+                self._elaborations.store(key, (env_key, elab))
+                return elab
+        parsed = parse(code)
+        if parsed.program is None:
+            located = [d.located(processor=processor) for d in parsed.diagnostics]
+            elab = Elaboration(diagnostics=located, questions={})  # a syntax error holds anywhere
+        else:
+            elab = elaborate(parsed.program, env, processor)
+        self._elaborations.store(key, (env_key, elab))
+        return elab
 
 
 @contextmanager

@@ -14,6 +14,7 @@ from codegen import ir
 from codegen.diagnostics import Diagnostic, error
 from codegen.ir import RefKind
 from codegen.lang import ast, builtins
+from codegen.lang.lookups import Questions, Recorder, answers_alike
 from codegen.lang.types import BOOL, FLOAT, INT, Type, canonical
 from codegen.model.document import StateClass
 from codegen.model.names import CONSTANTS
@@ -49,6 +50,13 @@ class Elaboration:
     writes: dict[str, tuple[int, int]] = field(default_factory=dict)
     derivatives: dict[str, tuple[int, int]] = field(default_factory=dict)  # integrated states
     diagnostics: list[Diagnostic] = field(default_factory=list)
+    # What the elaboration looked up in its environment, with the answers (lookups.py); None when
+    # it depends on the whole environment.
+    questions: Questions | None = field(default=None, repr=False)
+
+    def holds_in(self, env: Environment) -> bool:
+        """Whether this is also the elaboration of the same code in `env`."""
+        return self.questions is not None and answers_alike(env, self.questions)
 
 
 @dataclass
@@ -66,7 +74,7 @@ class _Invalid(Exception):
 
 class Elaborator:
     def __init__(self, env: Environment, processor: str):
-        self.env = env
+        self.env = Recorder(env)
         self.processor = processor
         self.out = Elaboration()
         self.scopes: list[dict[str, _Var]] = [{}]
@@ -590,7 +598,7 @@ def elaborate(program: ast.Program, env: Environment, processor: str) -> Elabora
     """Type checks and lowers one parsed processor body."""
     elaborator = Elaborator(env, processor)
     try:
-        return elaborator.program(program)
+        out = elaborator.program(program)
     except RecursionError:
         elaborator.out.diagnostics.append(
             error(
@@ -600,3 +608,5 @@ def elaborate(program: ast.Program, env: Environment, processor: str) -> Elabora
             )
         )
         return elaborator.out
+    out.questions = elaborator.env.result()
+    return out

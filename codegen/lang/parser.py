@@ -2,13 +2,13 @@
 
 The grammar is grammar.lark (lark, LALR); its tree is built by callbacks during the parse, so no
 pass over lark's own tree is needed. Well-formed code is read by descent.py, which builds the
-same trees faster. Parses are cached by code text, so a re-check after one edit parses one body.
+same trees faster. Trees are not kept: the checker keeps what it makes of them (checker.py).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cache, lru_cache
+from functools import cache
 from pathlib import Path
 
 from lark import Lark, Token, Transformer, v_args
@@ -214,7 +214,6 @@ def _syntax_error(exc: UnexpectedInput) -> Diagnostic:
     )
 
 
-@lru_cache(maxsize=20000)
 def parse(code: str) -> ParseResult:
     """Parses one processor body; never raises: problems come back as positioned diagnostics.
 

@@ -76,7 +76,7 @@ def test_the_reader_builds_the_grammars_tree(code):
 )
 def test_the_reader_declines_and_parse_gives_the_grammars_answer(code):
     assert descent.read(code) is None
-    result, reference = parse.__wrapped__(code), parse_by_grammar(code)
+    result, reference = parse(code), parse_by_grammar(code)
     assert result.diagnostics == reference.diagnostics
     assert shape(result.program) == shape(reference.program)
 
