@@ -197,6 +197,10 @@ def _collector_paused() -> Iterator[None]:
 
     A check builds hundreds of thousands of small acyclic objects (syntax trees, IR); the
     collector would scan them again and again as they pile up, a third of a cold check's time.
+    What outlives the check (the checker's caches, the result) is moved to the oldest generation
+    at once, as two young collections would move it, without scanning it: the next full
+    collection looks at it. (Freezing then unfreezing moves every object there; it is skipped
+    when something else keeps objects frozen, which unfreezing would undo.)
     """
     if not gc.isenabled():  # already paused, perhaps by a check in another thread
         yield
@@ -205,6 +209,9 @@ def _collector_paused() -> Iterator[None]:
     try:
         yield
     finally:
+        if gc.get_freeze_count() == 0:
+            gc.freeze()
+            gc.unfreeze()
         gc.enable()
 
 
