@@ -1,5 +1,7 @@
 """Every rule of the checker: a model that breaks it gets the rule's code, the valid model does not."""
 
+import gc
+
 import pytest
 
 from codegen.check import check_document
@@ -382,3 +384,19 @@ def test_malformed_document_message_names_path():
 def test_not_a_model_at_all(value):
     result = check_document(value)
     assert not result.ok and all(d.code == "E001" for d in result.diagnostics)
+
+
+@pytest.mark.parametrize("frozen_before", [False, True])
+def test_a_check_leaves_the_collector_running_and_what_others_froze_frozen(frozen_before):
+    if frozen_before:
+        gc.freeze()  # as a pre-forking server might
+    try:
+        count = gc.get_freeze_count()
+        result = check_document(base())
+        assert result.ok and result.program is not None
+        assert gc.isenabled()
+        # Frozen objects that die leave the count; none is added, none unfrozen.
+        assert gc.get_freeze_count() <= count
+        assert (gc.get_freeze_count() > 0) == frozen_before
+    finally:
+        gc.unfreeze()
