@@ -15,7 +15,7 @@ from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar, cast
 
 from codegen import ir
 from codegen.check.connectivity import Wiring, processor_diagnostics, unparsed
@@ -38,6 +38,12 @@ def content_hash(document: Any) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
+K = TypeVar("K")
+V = TypeVar("V")
+_Scheduled = tuple[list[ir.ScheduleEntry], list[Diagnostic]]  # a schedule and its diagnostics
+_ProcessorCheck = tuple[list[Diagnostic], Node]  # one processor's diagnostics and graph node
+
+
 @dataclass
 class CheckResult:
     diagnostics: list[Diagnostic]
@@ -58,7 +64,7 @@ class CheckResult:
             self._program = self.build()
         return self._program
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, Any]:
         """The contract of `dd-designer check --json` and `POST /api/validate`."""
         return {
             "ok": self.ok,
@@ -67,19 +73,19 @@ class CheckResult:
         }
 
 
-class _LRU(OrderedDict):
+class _LRU(OrderedDict[K, V]):
     def __init__(self, size: int):
         super().__init__()
         self.size = size
 
-    def find(self, key):
+    def find(self, key: K) -> V | None:
         """The value of key, now the most recently used, or None."""
         value = self.get(key)
         if value is not None:
             self.move_to_end(key)
         return value
 
-    def store(self, key, value) -> None:
+    def store(self, key: K, value: V) -> None:
         self[key] = value
         self.move_to_end(key)
         if len(self) > self.size:
@@ -88,10 +94,11 @@ class _LRU(OrderedDict):
 
 class Checker:
     def __init__(self, cache_size: int = 20000):
-        self._elaborations = _LRU(cache_size)
+        # (code, processor) -> (the environment's key, the elaboration)
+        self._elaborations: _LRU[tuple[str, str], tuple[str, Elaboration]] = _LRU(cache_size)
         self._last: _Run | None = None
-        self._locals: dict[int, tuple] = {}
-        self._last_graph: tuple[Graph, tuple] | None = None
+        self._locals: dict[int, tuple[ProcessorDecl, str, Elaboration, _ProcessorCheck]] = {}
+        self._last_graph: tuple[Graph, _Scheduled] | None = None
 
     def check(self, data: Any, *, source: str = "model", base_dir: Path | None = None) -> CheckResult:
         """Checks a model document (plain data as read from YAML/JSON); never raises for bad input."""
@@ -143,7 +150,7 @@ class Checker:
         document = doc.model_copy(update={"processors": processors})
         return self.check_model(document, base_dir=last.base_dir, symbols_from=last)
 
-    def schedule(self, graph: Graph) -> tuple[list[ir.ScheduleEntry], list[Diagnostic]]:
+    def schedule(self, graph: Graph) -> _Scheduled:
         """The schedule of a graph; an edit that leaves the graph as it was reuses the last one."""
         if self._last_graph is not None and self._last_graph[0] == graph:
             return self._last_graph[1]
@@ -151,9 +158,7 @@ class Checker:
         self._last_graph = (graph, out)
         return out
 
-    def processor_check(
-        self, p: ProcessorDecl, symbols: Symbols, elab: Elaboration
-    ) -> tuple[list[Diagnostic], Node]:
+    def processor_check(self, p: ProcessorDecl, symbols: Symbols, elab: Elaboration) -> _ProcessorCheck:
         """One processor's own diagnostics and its node of the graph, kept while the same
         declaration is checked again with the same elaboration."""
         entry = self._locals.get(id(p))
@@ -223,7 +228,9 @@ def check_document(data: Any, *, source: str = "model", base_dir: Path | None = 
     return _default.check(data, source=source, base_dir=base_dir)
 
 
-def resolve_platform(spec: str | dict, base_dir: Path | None) -> tuple[Platform | None, list[Diagnostic]]:
+def resolve_platform(
+    spec: str | dict[str, Any], base_dir: Path | None
+) -> tuple[Platform | None, list[Diagnostic]]:
     if isinstance(spec, dict):
         try:
             return validate(Platform, spec, "platform"), []
@@ -256,24 +263,25 @@ class _Run:
     def execute(self, symbols_from: _Run | None = None) -> None:
         # An edit of code alone (Checker.edit_code) keeps every declaration: the symbols and the
         # wiring are the last run's.
-        edit = symbols_from is not None and symbols_from.wiring is not None
-        if edit:
-            self.symbols = symbols_from.symbols
+        last = symbols_from if symbols_from is not None and symbols_from.wiring is not None else None
+        if last is not None:
+            symbols = cast(Symbols, last.symbols)  # a run that has its wiring has its symbols
         else:
             platform, problems = resolve_platform(self.doc.platform, self.base_dir)
             self.diagnostics += problems
             if platform is None:
                 return
-            self.symbols = build_symbols(self.doc, platform)
-        symbols = self.symbols
+            symbols = build_symbols(self.doc, platform)
+        self.symbols = symbols
         self.diagnostics += symbols.diagnostics
         processors = self._unique_processors()
-        if edit:
-            self.wiring, self.wiring_problems = symbols_from.wiring, symbols_from.wiring_problems
+        if last is not None:
+            wiring, self.wiring_problems = cast(Wiring, last.wiring), last.wiring_problems
         else:
-            self.wiring = Wiring(symbols)
-            self.wiring_problems = [d for p in processors for d in self.wiring.add(p)]
-            self.wiring_problems += self.wiring.diagnostics(self.doc)
+            wiring = Wiring(symbols)
+            self.wiring_problems = [d for p in processors for d in wiring.add(p)]
+            self.wiring_problems += wiring.diagnostics(self.doc)
+        self.wiring = wiring
         self.diagnostics += self.wiring_problems
         nodes = {}
         for p in processors:
@@ -283,7 +291,7 @@ class _Run:
                 self.integrated |= set(elab.derivatives)
             diagnostics, nodes[p.name] = self.checker.processor_check(p, symbols, elab)
             self.diagnostics += diagnostics
-        graph = Graph(nodes, dict(self.wiring.writer), frozenset(self.integrated))
+        graph = Graph(nodes, dict(wiring.writer), frozenset(self.integrated))
         self.schedule, problems = self.checker.schedule(graph)
         # A read the architecture table already flags (W044) need not be flagged again as late.
         flagged = {(d.processor, d.state) for d in self.diagnostics if d.code == "W044"}
@@ -314,12 +322,13 @@ class _Run:
         return out
 
     def program(self, revision: str) -> ir.Program:
+        """The IR of a run without errors (which has its symbols and its wiring)."""
         return build_program(
             self.doc,
-            self.symbols,
+            cast(Symbols, self.symbols),
             self.schedule,
             self.elaborations,
-            self.wiring.writer,
+            cast(Wiring, self.wiring).writer,
             self.integrated,
             revision,
         )
@@ -333,6 +342,6 @@ def _graph_node(p: ProcessorDecl, elab: Elaboration) -> Node:
     return Node(p.name, p.kind, p.effective_level, frozenset(reads))
 
 
-def _order(d: Diagnostic):
+def _order(d: Diagnostic) -> tuple[int, str, int, int, str]:
     rank = {Severity.ERROR: 0, Severity.WARNING: 1, Severity.INFO: 2}[d.severity]
     return (rank, d.processor or "", d.line or 0, d.column or 0, d.code)

@@ -10,7 +10,7 @@ from codegen.check.rules import ARCHITECTURE, Access, KindRule
 from codegen.check.symbols import Symbols
 from codegen.diagnostics import Diagnostic, error, info, warning
 from codegen.lang.elaborate import Elaboration
-from codegen.model.document import ModelDocument, ProcessorDecl, ProcessorKind, StateClass
+from codegen.model.document import ModelDocument, ProcessorDecl, ProcessorKind, StateClass, StateDecl
 
 PARSE_ERRORS = ("E100", "E101", "E102")
 
@@ -120,7 +120,9 @@ def _declared_read(p: ProcessorDecl, name: str, symbols: Symbols) -> Diagnostic 
     return None
 
 
-def _read_access(p, name, rule: KindRule, symbols: Symbols, line: int, column: int) -> list[Diagnostic]:
+def _read_access(
+    p: ProcessorDecl, name: str, rule: KindRule, symbols: Symbols, line: int, column: int
+) -> list[Diagnostic]:
     cls = symbols.states[name][0]
     access = rule.reads.get(cls, Access.OK)
     where = {"processor": p.name, "state": name, "line": line, "column": column}
@@ -191,7 +193,9 @@ class Wiring:
         return out
 
 
-def _behavior_problems(name: str, slot: dict, declared: dict) -> list[Diagnostic]:
+def _behavior_problems(
+    name: str, slot: dict[ProcessorKind, ProcessorDecl], declared: dict[str, StateDecl]
+) -> list[Diagnostic]:
     out = []
     act = slot.get(ProcessorKind.ELEMENTARY_ACTIVATION)
     tgt = slot.get(ProcessorKind.ELEMENTARY_TARGET)

@@ -7,6 +7,8 @@ processor; every actuator the sum of activation times target over its elementary
 
 from __future__ import annotations
 
+from typing import cast
+
 from codegen import ir
 from codegen.check.symbols import Symbols, init_const, value_type
 from codegen.lang.elaborate import Elaboration
@@ -20,12 +22,13 @@ def _behaviors(doc: ModelDocument, symbols: Symbols) -> tuple[dict[str, str], di
     behavior_of: dict[str, str] = {}
     levels: dict[str, int] = {}
     for p in doc.processors:
+        behavior = cast(str, p.behavior)  # every elementary processor of a checked model has one
         if p.kind is ProcessorKind.ELEMENTARY_ACTIVATION:
-            activation_of[p.behavior] = next(
+            activation_of[behavior] = next(
                 w for w in p.writes if symbols.states[w][0] is StateClass.ACTIVATION
             )
         if p.kind is ProcessorKind.ELEMENTARY_TARGET:
-            behavior_of.update(dict.fromkeys(p.writes, p.behavior))
+            behavior_of.update(dict.fromkeys(p.writes, behavior))
         levels.update(dict.fromkeys(p.writes, p.effective_level))
     return activation_of, behavior_of, levels
 

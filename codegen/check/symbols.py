@@ -14,7 +14,7 @@ from codegen import ir
 from codegen.diagnostics import Diagnostic, error
 from codegen.lang.elaborate import Environment
 from codegen.lang.types import BOOL, FLOAT, INT, Type, canonical, parse_type
-from codegen.model.document import ModelDocument, StateClass
+from codegen.model.document import ModelDocument, StateClass, StateDecl, Value
 from codegen.model.platform import Platform
 
 
@@ -32,9 +32,9 @@ def build_symbols(doc: ModelDocument, platform: Platform) -> Symbols:
     problems: list[Diagnostic] = []
     states: dict[str, tuple[StateClass, Type]] = {}
     taken: dict[str, str] = {}
-    for s in platform.sensors:
-        states[s.name] = (StateClass.SENSOR, s.value_type)
-        taken[s.name] = "a sensor"
+    for sensor in platform.sensors:
+        states[sensor.name] = (StateClass.SENSOR, sensor.value_type)
+        taken[sensor.name] = "a sensor"
     for a in platform.actuators:
         states[a.name] = (StateClass.ACTUATOR, a.value_type)
         taken[a.name] = "an actuator"
@@ -89,7 +89,7 @@ def build_symbols(doc: ModelDocument, platform: Platform) -> Symbols:
     return Symbols(platform, states, public, env, hashlib.sha1(key.encode()).hexdigest(), tuple(problems))
 
 
-def _state_problems(s, t: Type, actuators: set[str]) -> list[Diagnostic]:
+def _state_problems(s: StateDecl, t: Type, actuators: set[str]) -> list[Diagnostic]:
     problems = []
     where = {"state": s.name}
     if s.state_class in (StateClass.ACTIVATION, StateClass.TARGET) and t != FLOAT:
@@ -122,10 +122,10 @@ def value_type(v: bool | int | float) -> Type:
     return INT if isinstance(v, int) else FLOAT
 
 
-def init_problem(init, t: Type) -> str | None:
+def init_problem(init: Value, t: Type) -> str | None:
     """Why `init` cannot start a state of type `t`: one value of its base type, or a flat list."""
 
-    def scalar_ok(v) -> bool:
+    def scalar_ok(v: object) -> bool:
         if t.base == "bool":
             return isinstance(v, bool)
         if t.base == "int":
@@ -141,13 +141,13 @@ def init_problem(init, t: Type) -> str | None:
     return None if scalar_ok(init) else f"the initial value must be a {t.base}, got {init!r}"
 
 
-def init_const(init, t: Type) -> ir.Const | tuple[ir.Const, ...] | None:
+def init_const(init: Value | None, t: Type) -> ir.Const | tuple[ir.Const, ...] | None:
     """The IR constant(s) of a checked initial value; arrays get one per element."""
     if init is None:
         return None
     base = canonical(t.base, ())
 
-    def c(v):
+    def c(v: bool | int | float) -> ir.Const:
         return ir.Const(base, float(v) if t.base == "float" else v)
 
     if isinstance(init, list):

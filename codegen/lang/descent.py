@@ -12,6 +12,7 @@ from __future__ import annotations
 import re
 from bisect import bisect_right
 from operator import itemgetter
+from typing import TypeVar, cast
 
 from codegen.lang import ast
 
@@ -73,6 +74,9 @@ _PRECEDENCE = {
 }
 
 
+N = TypeVar("N", bound=ast.Node)
+
+
 class _Declined(Exception):
     """The code is not plainly well-formed; lark reads it and says what is wrong."""
 
@@ -85,7 +89,7 @@ def read(code: str) -> ast.Program | None:
         return None
 
 
-def _nested(node: ast.Node, depth: int) -> ast.Node:
+def _nested(node: N, depth: int) -> N:
     """Sets the depth of a node from the deepest of its children; lark reports what is too deep."""
     if depth >= ast.MAX_DEPTH:
         raise _Declined
@@ -131,8 +135,10 @@ class _Reader:
         op = self.kinds[i][0]
         self.kinds[i : i + 1] = [op, op]
         self.texts[i : i + 1] = [op, op]
-        # The second operator's match: the token that starts one character later.
-        self.matches.insert(i + 1, _TOKEN.match(self.code, self.matches[i].start(1) + 1))
+        # The second operator's match: the token that starts one character later (the pattern
+        # matches anywhere, the end too).
+        second = cast(re.Match[str], _TOKEN.match(self.code, self.matches[i].start(1) + 1))
+        self.matches.insert(i + 1, second)
         return op
 
     def _enter(self) -> None:
@@ -222,6 +228,7 @@ class _Reader:
         target = self._lvalue()
         op = self.kinds[self.i]
         self.i += 1
+        node: ast.Assign | ast.Derivative
         if op in _ASSIGN_OPS:
             value = self.expr()
             node = ast.Assign(target, op, value, line=target.line, column=target.column)
@@ -355,8 +362,8 @@ class _Reader:
             operand = self._unary()
             self.nesting -= 1
             line, column = self._at(i)
-            node = ast.Unary(op, operand, line=line, column=column)
-            return _nested(node, operand.depth)
+            unary = ast.Unary(op, operand, line=line, column=column)
+            return _nested(unary, operand.depth)
         node = self._atom()
         while self.kinds[self.i] == "[":
             self.i += 1

@@ -8,7 +8,9 @@ from __future__ import annotations
 
 import difflib
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
+from typing import Any, NoReturn, cast
 
 from codegen import ir
 from codegen.diagnostics import Diagnostic, error
@@ -90,11 +92,11 @@ class Elaborator:
             error(code, message, processor=self.processor, state=state, line=line, column=column)
         )
 
-    def _fail(self, code: str, message: str, node: ast.Node | None, state: str | None = None):
+    def _fail(self, code: str, message: str, node: ast.Node | None, state: str | None = None) -> NoReturn:
         self._error(code, message, node, state)
         raise _Invalid
 
-    def _unknown(self, name: str, node: ast.Node) -> None:
+    def _unknown(self, name: str, node: ast.Node) -> NoReturn:
         known = [*self.env.states, *self.env.parameters, *CONSTANTS]
         for scope in self.scopes:
             known += scope
@@ -143,7 +145,7 @@ class Elaborator:
 
     # --- constants ---------------------------------------------------------------------------
 
-    def constant(self, node: ast.Node) -> int | float | bool | None:
+    def constant(self, node: ast.Node | None) -> int | float | bool | None:
         """The value of a compile-time constant expression (literals, PI, TEAM_SIZE, arithmetic)."""
         if isinstance(node, ast.Number | ast.Bool):
             return node.value
@@ -166,7 +168,7 @@ class Elaborator:
             return a + b if node.op == "+" else a - b if node.op == "-" else a * b
         return None
 
-    def _int_constant(self, node: ast.Node, what: str) -> int:
+    def _int_constant(self, node: ast.Node | None, what: str) -> int:
         v = self.constant(node)
         if not isinstance(v, int) or isinstance(v, bool):
             self._fail(
@@ -412,7 +414,7 @@ class Elaborator:
         self._declare(node, node.name, _Var(RefKind.LOCAL, t))
         return [ir.Local(node.line, node.name, t, init)]
 
-    def _lvalue(self, lv: ast.LValue, derivative: bool) -> tuple[ir.Target, Type, str]:
+    def _lvalue(self, lv: ast.LValue, derivative: bool) -> tuple[ir.Target, Type, RefKind]:
         """The store target of an assignment, its element type, and the kind of variable it is."""
         var = self._lookup_var(lv.name)
         if var is not None:
@@ -455,7 +457,7 @@ class Elaborator:
                 "E153", f"{name!r} is a local; only states and static variables can have derivatives", lv
             )
         if kind is RefKind.STATIC:
-            var = self._lookup_var(name)
+            var = cast(_Var, self._lookup_var(name))  # a static's binding is in the top scope
             if (derivative and var.assigned) or (not derivative and var.integrated):
                 self._mixed(lv)
             var.integrated |= derivative
@@ -485,7 +487,9 @@ class Elaborator:
             op = node.op[0]
             if not t.is_numeric:
                 self._fail("E126", f"operator {node.op!r} needs a number, {node.target.name!r} is {t}", node)
-            current = ir.Ref(t if not target.indices else self._root_type(node.target), kind, target.name)
+            current: ir.Expr = ir.Ref(
+                t if not target.indices else self._root_type(node.target), kind, target.name
+            )
             for index in target.indices:
                 current = ir.Index(current.type.element, current, index)
             value = self._numeric(value, node.value, node.op)
@@ -584,11 +588,15 @@ class Elaborator:
 
 
 # The method for each kind of node, looked up by the node's class (`_expr_Binary` for ast.Binary).
-_EXPRESSIONS = {getattr(ast, n[6:]): f for n, f in vars(Elaborator).items() if n.startswith("_expr_")}
-_STATEMENTS = {getattr(ast, n[6:]): f for n, f in vars(Elaborator).items() if n.startswith("_stmt_")}
+_EXPRESSIONS: dict[type, Callable[[Elaborator, Any], ir.Expr]] = {
+    getattr(ast, n[6:]): f for n, f in vars(Elaborator).items() if n.startswith("_expr_")
+}
+_STATEMENTS: dict[type, Callable[[Elaborator, Any], list[ir.Stmt]]] = {
+    getattr(ast, n[6:]): f for n, f in vars(Elaborator).items() if n.startswith("_stmt_")
+}
 
 
-def _literal_type(value) -> Type:
+def _literal_type(value: int | float | bool) -> Type:
     if isinstance(value, bool):
         return BOOL
     return INT if isinstance(value, int) else FLOAT

@@ -11,10 +11,12 @@ reads every name, so an elaboration that made one depends on the whole environme
 from __future__ import annotations
 
 from collections.abc import Iterator
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Generic, TypeVar, cast
 
 if TYPE_CHECKING:
     from codegen.lang.elaborate import Environment
+
+V = TypeVar("V")
 
 ABSENT = object()  # the answer for a name that is not in the table
 
@@ -22,30 +24,30 @@ ABSENT = object()  # the answer for a name that is not in the table
 Questions = dict[tuple[str, str], object]
 
 
-class _Table:
+class _Table(Generic[V]):
     """One table of the environment (states, parameters or functions), answering as a dict does."""
 
     __slots__ = ("_answers", "_name", "_recorder")
 
-    def __init__(self, table: dict[str, Any], name: str, recorder: Recorder):
+    def __init__(self, table: dict[str, V], name: str, recorder: Recorder):
         self._answers = table
         self._name = name
         self._recorder = recorder
 
-    def _ask(self, key: str) -> Any:
+    def _ask(self, key: str) -> V | object:
         answer = self._answers.get(key, ABSENT)
         self._recorder.questions[(self._name, key)] = answer
         return answer
 
-    def get(self, key: str, default: Any = None) -> Any:
+    def get(self, key: str) -> V | None:
         answer = self._ask(key)
-        return default if answer is ABSENT else answer
+        return None if answer is ABSENT else cast(V, answer)
 
-    def __getitem__(self, key: str) -> Any:
+    def __getitem__(self, key: str) -> V:
         answer = self._ask(key)
         if answer is ABSENT:
             raise KeyError(key)
-        return answer
+        return cast(V, answer)
 
     def __contains__(self, key: object) -> bool:
         return isinstance(key, str) and self._ask(key) is not ABSENT

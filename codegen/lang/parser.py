@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
+from typing import Any, TypeVar, cast
 
 from lark import Lark, Token, Transformer, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
@@ -54,12 +55,12 @@ class _TooDeep(Exception):
         self.node = node
 
 
-def _pos(item: Token | ast.Node) -> dict:
+def _pos(item: Token | ast.Node) -> dict[str, Any]:
     """Where a token or a node starts, as the keyword arguments of a node."""
     return {"line": item.line, "column": item.column}
 
 
-def _nested(node: ast.Node, *children) -> ast.Node:
+def _nested(node: N, *children: object) -> N:
     """Sets the depth of a node over its child nodes (None and tokens are no nodes) and bounds it."""
     node.depth = 1 + max((c.depth for c in children if isinstance(c, ast.Node)), default=0)
     if node.depth > MAX_DEPTH:
@@ -67,105 +68,112 @@ def _nested(node: ast.Node, *children) -> ast.Node:
     return node
 
 
+N = TypeVar("N", bound=ast.Node)
+_ForInit = tuple[bool, Token, ast.Node]  # declares the variable, its name, its start
+_ForStep = tuple[Token, str, ast.Node | None]  # the variable, the operator, the step (+=, -=)
+
+
 @v_args(inline=True)
-class _Builder(Transformer):
+class _Builder(Transformer[Token, ast.Node]):
     """Lark callbacks: each rule alias of grammar.lark becomes one syntax tree node."""
 
     # expressions
-    def float_lit(self, token):
+    def float_lit(self, token: Token) -> ast.Number:
         return ast.Number(float(token), str(token), **_pos(token))
 
-    def int_lit(self, token):
+    def int_lit(self, token: Token) -> ast.Number:
         return ast.Number(int(token), str(token), **_pos(token))
 
-    def true_lit(self, token):
+    def true_lit(self, token: Token) -> ast.Bool:
         return ast.Bool(True, **_pos(token))
 
-    def false_lit(self, token):
+    def false_lit(self, token: Token) -> ast.Bool:
         return ast.Bool(False, **_pos(token))
 
-    def name(self, token):
+    def name(self, token: Token) -> ast.Name:
         return ast.Name(str(token), **_pos(token))
 
-    def mates(self, keyword, name):
+    def mates(self, keyword: Token, name: Token) -> ast.Mates:
         return ast.Mates(str(name), **_pos(keyword))
 
-    def index(self, base, index):
+    def index(self, base: ast.Node, index: ast.Node) -> ast.Index:
         return _nested(ast.Index(base, index, **_pos(base)), base, index)
 
-    def call(self, func, *args):
-        args = [a for a in args if a is not None]  # `f()` leaves one placeholder
-        return _nested(ast.Call(str(func), args, **_pos(func)), *args)
+    def call(self, func: Token, *args: ast.Node | None) -> ast.Call:
+        present = [a for a in args if a is not None]  # `f()` leaves one placeholder
+        return _nested(ast.Call(str(func), present, **_pos(func)), *present)
 
-    def unop(self, op, operand):
+    def unop(self, op: Token, operand: ast.Node) -> ast.Unary:
         return _nested(ast.Unary(str(op), operand, **_pos(op)), operand)
 
-    def binop(self, left, op, right):
+    def binop(self, left: ast.Node, op: Token, right: ast.Node) -> ast.Binary:
         return _nested(ast.Binary(str(op), left, right, **_pos(left)), left, right)
 
-    def cond(self, cond, then, otherwise):
+    def cond(self, cond: ast.Node, then: ast.Node, otherwise: ast.Node) -> ast.Conditional:
         return _nested(ast.Conditional(cond, then, otherwise, **_pos(cond)), cond, then, otherwise)
 
     # statements
-    def basetype(self, token):
+    def basetype(self, token: Token) -> Token:
         return token
 
-    def dims(self, *sizes):
+    def dims(self, *sizes: Token) -> tuple[int, ...]:
         return tuple(int(t) for t in sizes)
 
-    def decl(self, static, base, dims, name, init):
+    def decl(
+        self, static: Token | None, base: Token, dims: tuple[int, ...], name: Token, init: ast.Node | None
+    ) -> ast.Decl:
         node = ast.Decl(static is not None, str(base), dims, str(name), init, **_pos(static or base))
         return _nested(node, init)
 
-    def lvalue(self, name, *indices):
+    def lvalue(self, name: Token, *indices: ast.Node) -> ast.LValue:
         return _nested(ast.LValue(str(name), list(indices), **_pos(name)), *indices)
 
-    def assign(self, target, op, value):
+    def assign(self, target: ast.LValue, op: Token, value: ast.Node) -> ast.Assign:
         return _nested(ast.Assign(target, str(op), value, **_pos(target)), target, value)
 
-    def deriv(self, target, value):
+    def deriv(self, target: ast.LValue, value: ast.Node) -> ast.Derivative:
         return _nested(ast.Derivative(target, value, **_pos(target)), target, value)
 
-    def if_then(self, cond, then):
+    def if_then(self, cond: ast.Node, then: ast.Node) -> ast.If:
         return _nested(ast.If(cond, then, None, **_pos(cond)), cond, then)
 
-    def if_else(self, cond, then, otherwise):
+    def if_else(self, cond: ast.Node, then: ast.Node, otherwise: ast.Node) -> ast.If:
         return _nested(ast.If(cond, then, otherwise, **_pos(cond)), cond, then, otherwise)
 
-    def for_init(self, base, name, start):
+    def for_init(self, base: Token | None, name: Token, start: ast.Node) -> _ForInit:
         return (base is not None, name, start)
 
-    def step_incdec(self, name, op):
+    def step_incdec(self, name: Token, op: Token) -> _ForStep:
         return (name, str(op), None)
 
-    def step_by(self, name, op, step):
+    def step_by(self, name: Token, op: Token, step: ast.Node) -> _ForStep:
         return (name, str(op), step)
 
-    def for_stmt(self, init, cond, step, body):
+    def for_stmt(self, init: _ForInit, cond: ast.Node, step: _ForStep, body: ast.Node) -> ast.For:
         (declares, var, start), (step_var, step_op, step_by) = init, step
         node = ast.For(declares, str(var), start, cond, str(step_var), step_op, step_by, body, **_pos(var))
         return _nested(node, start, cond, step_by, body)
 
-    def while_bounded(self, cond, keyword, bound, body):
+    def while_bounded(self, cond: ast.Node, keyword: Token, bound: ast.Node, body: ast.Node) -> ast.While:
         return _nested(ast.While(cond, bound, body, **_pos(cond)), cond, bound, body)
 
-    def while_unbounded(self, cond, body):
+    def while_unbounded(self, cond: ast.Node, body: ast.Node) -> ast.While:
         return _nested(ast.While(cond, None, body, **_pos(cond)), cond, body)
 
-    def break_stmt(self, keyword):
+    def break_stmt(self, keyword: Token) -> ast.Break:
         return ast.Break(**_pos(keyword))
 
-    def continue_stmt(self, keyword):
+    def continue_stmt(self, keyword: Token) -> ast.Continue:
         return ast.Continue(**_pos(keyword))
 
-    def block(self, *stmts):
+    def block(self, *stmts: ast.Node) -> ast.Block:
         line, column = (stmts[0].line, stmts[0].column) if stmts else (0, 0)
         return _nested(ast.Block(list(stmts), line=line, column=column), *stmts)
 
-    def empty(self):
+    def empty(self) -> ast.Block:
         return ast.Block([], line=0, column=0)
 
-    def program(self, *stmts):
+    def program(self, *stmts: ast.Node) -> ast.Program:
         return ast.Program(list(stmts), line=1, column=1)
 
 
@@ -183,7 +191,7 @@ class ParseResult:
     diagnostics: tuple[Diagnostic, ...]
 
 
-def _expected(exc: UnexpectedInput) -> str:
+def _expected(exc: UnexpectedToken | UnexpectedEOF) -> str:
     if "SEMICOLON" in (exc.expected or ()):
         # After a complete expression the parser would take any operator too; ';' is what was forgotten.
         return "; expected ';' or an operator"
@@ -234,7 +242,8 @@ def parse(code: str) -> ParseResult:
 def parse_by_grammar(code: str) -> ParseResult:
     """Parses with lark from grammar.lark: the reference reader, and the one that explains errors."""
     try:
-        return ParseResult(_grammar_parser().parse(code), ())
+        # The callbacks build the tree: what lark returns is the Program of `_Builder.program`.
+        return ParseResult(cast(ast.Program, _grammar_parser().parse(code)), ())
     except _TooDeep as exc:
         return ParseResult(
             None,
