@@ -47,6 +47,72 @@ def _filter(i: int, rng: random.Random, earlier: list[str]) -> tuple[dict, list[
     return proc, states
 
 
+def _higher(
+    h: int, rng: random.Random, sensor_vars: list[str], mine: list[int], levels: list[int]
+) -> tuple[dict, list[dict]]:
+    """Higher-level behavior h: a finite state machine on two sensor variables that writes its
+    activation h{h} and the target activations f{b} of its elementary behaviors `mine`."""
+    inputs = rng.sample(sensor_vars, min(2, len(sensor_vars)))
+    above = [f"h{g}" for g in range(h) if levels[g] > levels[h]][:2]
+    cond = f"{inputs[0]} - {inputs[-1]} > {rng.uniform(-1, 1):.3f}"
+    code = [
+        "static int mode = 0;",
+        f"if (mode == 0) {{ if ({cond}) {{ mode = 1; }} }} else {{ if (!({cond})) {{ mode = 0; }} }}",
+        f"h{h}' = (-h{h} + float(mode){''.join(f' + 0.1 * {a}' for a in above)}) / GAMMA;",
+    ]
+    for k, b in enumerate(mine):
+        code.append(f"f{b} = (mode + {k}) % {max(2, len(mine))} == 0 ? 1.0 : 0.0;")
+    states = [{"name": f"h{h}", "class": "activation"}]
+    states += [{"name": f"f{b}", "class": "activation"} for b in mine]
+    proc = {
+        "name": f"higher{h}",
+        "kind": "higher_activation",
+        "level": levels[h],
+        "reads": [*inputs, *above],
+        "writes": [f"h{h}", *(f"f{b}" for b in mine)],
+        "code": "\n".join(code) + "\n",
+    }
+    return proc, states
+
+
+def _behavior(b: int, rng: random.Random, sensor_vars: list[str]) -> tuple[list[dict], list[dict]]:
+    """Elementary behavior b: its activation dynamics and its target dynamics for one or two
+    actuators."""
+    beh = f"beh{b}"
+    states: list[dict] = [{"name": f"a{b}", "class": "activation", "init": 0.0, "public": b == 0}]
+    activation = {
+        "name": f"act{b}",
+        "kind": "elementary_activation",
+        "behavior": beh,
+        "reads": [f"f{b}"],
+        "writes": [f"a{b}"],
+        "code": f"a{b}' = (-a{b} + f{b}) / GAMMA;\n",
+    }
+    actuators = rng.sample(_ACTUATORS, rng.randint(1, 2))
+    inputs = rng.sample(sensor_vars, min(2, len(sensor_vars)))
+    code, writes = [], []
+    for a in actuators:
+        t = f"t{b}_{a}"
+        writes.append(t)
+        states.append({"name": t, "class": "target", "actuator": a})
+        code += [
+            f"if ({inputs[0]} > {inputs[-1]}) {{",
+            f"  {t} = clamp(K * ({inputs[0]} - {inputs[-1]}), -1.0, 1.0);",
+            "} else {",
+            f"  {t} = -0.5 * {inputs[-1]};",
+            "}",
+        ]
+    target = {
+        "name": f"target{b}",
+        "kind": "elementary_target",
+        "behavior": beh,
+        "reads": list(dict.fromkeys(inputs)),
+        "writes": writes,
+        "code": "\n".join(code) + "\n",
+    }
+    return [activation, target], states
+
+
 def synthetic_model(n_processors: int, seed: int = 0) -> dict:
     """A valid model document with about `n_processors` processors of all four kinds."""
     rng = random.Random(seed)
@@ -69,66 +135,14 @@ def synthetic_model(n_processors: int, seed: int = 0) -> dict:
     levels = [1 + (h % 3) for h in range(n_higher)]
     for h in range(n_higher):
         mine = [b for b in range(n_behaviors) if owners[b] == h]
-        inputs = rng.sample(sensor_vars, min(2, len(sensor_vars)))
-        above = [f"h{g}" for g in range(h) if levels[g] > levels[h]][:2]
-        cond = f"{inputs[0]} - {inputs[-1]} > {rng.uniform(-1, 1):.3f}"
-        code = [
-            "static int mode = 0;",
-            f"if (mode == 0) {{ if ({cond}) {{ mode = 1; }} }} else {{ if (!({cond})) {{ mode = 0; }} }}",
-            f"h{h}' = (-h{h} + float(mode){''.join(f' + 0.1 * {a}' for a in above)}) / GAMMA;",
-        ]
-        for k, b in enumerate(mine):
-            code.append(f"f{b} = (mode + {k}) % {max(2, len(mine))} == 0 ? 1.0 : 0.0;")
-        states.append({"name": f"h{h}", "class": "activation"})
-        states += [{"name": f"f{b}", "class": "activation"} for b in mine]
-        processors.append(
-            {
-                "name": f"higher{h}",
-                "kind": "higher_activation",
-                "level": levels[h],
-                "reads": [*inputs, *above],
-                "writes": [f"h{h}", *(f"f{b}" for b in mine)],
-                "code": "\n".join(code) + "\n",
-            }
-        )
+        proc, new = _higher(h, rng, sensor_vars, mine, levels)
+        processors.append(proc)
+        states += new
 
     for b in range(n_behaviors):
-        beh = f"beh{b}"
-        states.append({"name": f"a{b}", "class": "activation", "init": 0.0, "public": b == 0})
-        processors.append(
-            {
-                "name": f"act{b}",
-                "kind": "elementary_activation",
-                "behavior": beh,
-                "reads": [f"f{b}"],
-                "writes": [f"a{b}"],
-                "code": f"a{b}' = (-a{b} + f{b}) / GAMMA;\n",
-            }
-        )
-        actuators = rng.sample(_ACTUATORS, rng.randint(1, 2))
-        inputs = rng.sample(sensor_vars, min(2, len(sensor_vars)))
-        code, writes = [], []
-        for a in actuators:
-            t = f"t{b}_{a}"
-            writes.append(t)
-            states.append({"name": t, "class": "target", "actuator": a})
-            code += [
-                f"if ({inputs[0]} > {inputs[-1]}) {{",
-                f"  {t} = clamp(K * ({inputs[0]} - {inputs[-1]}), -1.0, 1.0);",
-                "} else {",
-                f"  {t} = -0.5 * {inputs[-1]};",
-                "}",
-            ]
-        processors.append(
-            {
-                "name": f"target{b}",
-                "kind": "elementary_target",
-                "behavior": beh,
-                "reads": list(dict.fromkeys(inputs)),
-                "writes": writes,
-                "code": "\n".join(code) + "\n",
-            }
-        )
+        procs, new = _behavior(b, rng, sensor_vars)
+        processors += procs
+        states += new
 
     return {
         "dd": 1,
