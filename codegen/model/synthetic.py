@@ -9,12 +9,15 @@ for loops, ifs and derivatives, on the gmd-robot platform.
 from __future__ import annotations
 
 import random
+from typing import Any
+
+Json = dict[str, Any]  # a part of a model document, as read from YAML
 
 _ACTUATORS = ("u", "w", "kick")
 _FLOAT_SENSORS = ("ball_angle", "ball_dist", "goal_opp_angle", "odo_x", "odo_y", "odo_phi")
 
 
-def _filter(i: int, rng: random.Random, earlier: list[str]) -> tuple[dict, list[dict]]:
+def _filter(i: int, rng: random.Random, earlier: list[str]) -> tuple[Json, list[Json]]:
     """Sensor filter i: writes sv{i} (float) and, every third one, an array sva{i}."""
     sensor = rng.choice(_FLOAT_SENSORS)
     prev = rng.sample(earlier, min(len(earlier), 2))
@@ -49,7 +52,7 @@ def _filter(i: int, rng: random.Random, earlier: list[str]) -> tuple[dict, list[
 
 def _higher(
     h: int, rng: random.Random, sensor_vars: list[str], mine: list[int], levels: list[int]
-) -> tuple[dict, list[dict]]:
+) -> tuple[Json, list[Json]]:
     """Higher-level behavior h: a finite state machine on two sensor variables that writes its
     activation h{h} and the target activations f{b} of its elementary behaviors `mine`."""
     inputs = rng.sample(sensor_vars, min(2, len(sensor_vars)))
@@ -75,11 +78,11 @@ def _higher(
     return proc, states
 
 
-def _behavior(b: int, rng: random.Random, sensor_vars: list[str]) -> tuple[list[dict], list[dict]]:
+def _behavior(b: int, rng: random.Random, sensor_vars: list[str]) -> tuple[list[Json], list[Json]]:
     """Elementary behavior b: its activation dynamics and its target dynamics for one or two
     actuators."""
     beh = f"beh{b}"
-    states: list[dict] = [{"name": f"a{b}", "class": "activation", "init": 0.0, "public": b == 0}]
+    states: list[Json] = [{"name": f"a{b}", "class": "activation", "init": 0.0, "public": b == 0}]
     activation = {
         "name": f"act{b}",
         "kind": "elementary_activation",
@@ -113,7 +116,7 @@ def _behavior(b: int, rng: random.Random, sensor_vars: list[str]) -> tuple[list[
     return [activation, target], states
 
 
-def synthetic_model(n_processors: int, seed: int = 0) -> dict:
+def synthetic_model(n_processors: int, seed: int = 0) -> Json:
     """A valid model document with about `n_processors` processors of all four kinds."""
     rng = random.Random(seed)
     n = max(n_processors, 4)
@@ -121,8 +124,8 @@ def synthetic_model(n_processors: int, seed: int = 0) -> dict:
     n_higher = max(1, round(n * 0.1))
     n_behaviors = max(1, (n - n_filters - n_higher) // 2)
 
-    states: list[dict] = []
-    processors: list[dict] = []
+    states: list[Json] = []
+    processors: list[Json] = []
     sensor_vars: list[str] = []
     for i in range(n_filters):
         proc, new = _filter(i, rng, sensor_vars)
