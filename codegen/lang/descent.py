@@ -12,6 +12,7 @@ from __future__ import annotations
 import re
 from bisect import bisect_right
 from operator import itemgetter
+from typing import TypeVar, cast
 
 from codegen.lang import ast
 
@@ -73,6 +74,9 @@ _PRECEDENCE = {
 }
 
 
+N = TypeVar("N", bound=ast.Node)
+
+
 class _Declined(Exception):
     """The code is not plainly well-formed; lark reads it and says what is wrong."""
 
@@ -85,7 +89,7 @@ def read(code: str) -> ast.Program | None:
         return None
 
 
-def _nested(node: ast.Node, depth: int) -> ast.Node:
+def _nested(node: N, depth: int) -> N:
     """Sets the depth of a node from the deepest of its children; lark reports what is too deep."""
     if depth >= ast.MAX_DEPTH:
         raise _Declined
@@ -116,11 +120,11 @@ class _Reader:
         self.i = i + 1
         return i
 
-    def _at(self, i: int) -> dict:
-        """The line and column of token i, as the keyword arguments of a node."""
+    def _at(self, i: int) -> tuple[int, int]:
+        """The line and column of token i."""
         start = self.matches[i].start(1)
         line = bisect_right(self.newlines, start)
-        return {"line": line + 1, "column": start - (self.newlines[line - 1] if line else -1)}
+        return line + 1, start - (self.newlines[line - 1] if line else -1)
 
     def _name(self) -> int:
         return self._expect("NAME")
@@ -131,8 +135,10 @@ class _Reader:
         op = self.kinds[i][0]
         self.kinds[i : i + 1] = [op, op]
         self.texts[i : i + 1] = [op, op]
-        # The second operator's match: the token that starts one character later.
-        self.matches.insert(i + 1, _TOKEN.match(self.code, self.matches[i].start(1) + 1))
+        # The second operator's match: the token that starts one character later (the pattern
+        # matches anywhere, the end too).
+        second = cast(re.Match[str], _TOKEN.match(self.code, self.matches[i].start(1) + 1))
+        self.matches.insert(i + 1, second)
         return op
 
     def _enter(self) -> None:
@@ -168,7 +174,8 @@ class _Reader:
             self.i += 1
             self._expect(";")
             cls = ast.Break if kind == "break" else ast.Continue
-            node = cls(**self._at(i))
+            line, column = self._at(i)
+            node = cls(line=line, column=column)
         elif kind == ";":
             self.i += 1
             node = ast.Block([], line=0, column=0)
@@ -197,13 +204,9 @@ class _Reader:
             self.i += 1
             init = self.expr()
         self._expect(";")
+        line, column = self._at(first)
         node = ast.Decl(
-            static,
-            self.texts[base],
-            tuple(dims),
-            self.texts[name],
-            init,
-            **self._at(first),
+            static, self.texts[base], tuple(dims), self.texts[name], init, line=line, column=column
         )
         return _nested(node, init.depth if init is not None else 0)
 
@@ -217,13 +220,15 @@ class _Reader:
             self._expect("]")
             indices.append(index)
             depth = max(depth, index.depth)
-        node = ast.LValue(self.texts[i], indices, **self._at(i))
+        line, column = self._at(i)
+        node = ast.LValue(self.texts[i], indices, line=line, column=column)
         return _nested(node, depth)
 
     def _assign_or_deriv(self) -> ast.Node:
         target = self._lvalue()
         op = self.kinds[self.i]
         self.i += 1
+        node: ast.Assign | ast.Derivative
         if op in _ASSIGN_OPS:
             value = self.expr()
             node = ast.Assign(target, op, value, line=target.line, column=target.column)
@@ -287,6 +292,7 @@ class _Reader:
             raise _Declined
         self._expect(")")
         body = self.stmt()
+        line, column = self._at(var)
         node = ast.For(
             declares,
             self.texts[var],
@@ -296,7 +302,8 @@ class _Reader:
             step_op,
             step,
             body,
-            **self._at(var),
+            line=line,
+            column=column,
         )
         depth = max(start.depth, cond.depth, body.depth, step.depth if step is not None else 0)
         return _nested(node, depth)
@@ -354,8 +361,9 @@ class _Reader:
             self.i = i + 1
             operand = self._unary()
             self.nesting -= 1
-            node = ast.Unary(op, operand, **self._at(i))
-            return _nested(node, operand.depth)
+            line, column = self._at(i)
+            unary = ast.Unary(op, operand, line=line, column=column)
+            return _nested(unary, operand.depth)
         node = self._atom()
         while self.kinds[self.i] == "[":
             self.i += 1
@@ -370,25 +378,26 @@ class _Reader:
         i = self.i
         kind = self.kinds[i]
         self.i = i + 1
-        if kind == "NAME" or kind in _OPERAND_NAMES:
-            if self.kinds[i + 1] == "(":
-                return self._call(i)
-            return ast.Name(self.texts[i], **self._at(i))
-        if kind == "FLOAT":
-            text = self.texts[i]
-            return ast.Number(float(text), text, **self._at(i))
-        if kind == "INT":
-            text = self.texts[i]
-            return ast.Number(int(text), text, **self._at(i))
         if kind == "(":
             node = self.expr()
             self._expect(")")
             return node
+        if (kind == "NAME" or kind in _OPERAND_NAMES) and self.kinds[i + 1] == "(":
+            return self._call(i)
+        line, column = self._at(i)
+        if kind == "NAME" or kind in _OPERAND_NAMES:
+            return ast.Name(self.texts[i], line=line, column=column)
+        if kind == "FLOAT":
+            text = self.texts[i]
+            return ast.Number(float(text), text, line=line, column=column)
+        if kind == "INT":
+            text = self.texts[i]
+            return ast.Number(int(text), text, line=line, column=column)
         if kind == "true" or kind == "false":
-            return ast.Bool(kind == "true", **self._at(i))
+            return ast.Bool(kind == "true", line=line, column=column)
         if kind == "mates":
             self._expect(".")
-            return ast.Mates(self.texts[self._name()], **self._at(i))
+            return ast.Mates(self.texts[self._name()], line=line, column=column)
         raise _Declined
 
     def _call(self, func: int) -> ast.Call:
@@ -400,5 +409,6 @@ class _Reader:
                 self.i += 1
                 args.append(self.expr())
         self._expect(")")
-        node = ast.Call(self.texts[func], args, **self._at(func))
+        line, column = self._at(func)
+        node = ast.Call(self.texts[func], args, line=line, column=column)
         return _nested(node, max((a.depth for a in args), default=0))

@@ -8,13 +8,16 @@ from __future__ import annotations
 
 import difflib
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
+from typing import Any, NoReturn, cast
 
 from codegen import ir
 from codegen.diagnostics import Diagnostic, error
 from codegen.ir import RefKind
 from codegen.lang import ast, builtins
-from codegen.lang.types import BOOL, FLOAT, INT, Type
+from codegen.lang.lookups import Questions, Recorder, answers_alike
+from codegen.lang.types import BOOL, FLOAT, INT, Type, canonical
 from codegen.model.document import StateClass
 from codegen.model.names import CONSTANTS
 
@@ -49,6 +52,13 @@ class Elaboration:
     writes: dict[str, tuple[int, int]] = field(default_factory=dict)
     derivatives: dict[str, tuple[int, int]] = field(default_factory=dict)  # integrated states
     diagnostics: list[Diagnostic] = field(default_factory=list)
+    # What the elaboration looked up in its environment, with the answers (lookups.py); None when
+    # it depends on the whole environment.
+    questions: Questions | None = field(default=None, repr=False)
+
+    def holds_in(self, env: Environment) -> bool:
+        """Whether this is also the elaboration of the same code in `env`."""
+        return self.questions is not None and answers_alike(env, self.questions)
 
 
 @dataclass
@@ -66,7 +76,7 @@ class _Invalid(Exception):
 
 class Elaborator:
     def __init__(self, env: Environment, processor: str):
-        self.env = env
+        self.env = Recorder(env)
         self.processor = processor
         self.out = Elaboration()
         self.scopes: list[dict[str, _Var]] = [{}]
@@ -82,11 +92,11 @@ class Elaborator:
             error(code, message, processor=self.processor, state=state, line=line, column=column)
         )
 
-    def _fail(self, code: str, message: str, node: ast.Node | None, state: str | None = None):
+    def _fail(self, code: str, message: str, node: ast.Node | None, state: str | None = None) -> NoReturn:
         self._error(code, message, node, state)
         raise _Invalid
 
-    def _unknown(self, name: str, node: ast.Node) -> None:
+    def _unknown(self, name: str, node: ast.Node) -> NoReturn:
         known = [*self.env.states, *self.env.parameters, *CONSTANTS]
         for scope in self.scopes:
             known += scope
@@ -118,14 +128,16 @@ class Elaborator:
 
     def _reference(self, node: ast.Name) -> ir.Expr:
         name = node.id
-        var = self._lookup_var(name)
+        var = self.visible.get(name)
         if var is not None:
             return ir.Ref(var.type, var.kind, name)
-        if name in self.env.states:
+        state = self.env.states.get(name)
+        if state is not None:
             self.out.reads.setdefault(name, (node.line, node.column))
-            return ir.Ref(self.env.states[name][1], RefKind.STATE, name)
-        if name in self.env.parameters:
-            return ir.Ref(self.env.parameters[name], RefKind.PARAM, name)
+            return ir.Ref(state[1], RefKind.STATE, name)
+        parameter = self.env.parameters.get(name)
+        if parameter is not None:
+            return ir.Ref(parameter, RefKind.PARAM, name)
         if name in _CONST_TYPES:
             return ir.Ref(_CONST_TYPES[name], RefKind.CONST, name)
         self._unknown(name, node)
@@ -133,7 +145,7 @@ class Elaborator:
 
     # --- constants ---------------------------------------------------------------------------
 
-    def constant(self, node: ast.Node) -> int | float | bool | None:
+    def constant(self, node: ast.Node | None) -> int | float | bool | None:
         """The value of a compile-time constant expression (literals, PI, TEAM_SIZE, arithmetic)."""
         if isinstance(node, ast.Number | ast.Bool):
             return node.value
@@ -156,7 +168,7 @@ class Elaborator:
             return a + b if node.op == "+" else a - b if node.op == "-" else a * b
         return None
 
-    def _int_constant(self, node: ast.Node, what: str) -> int:
+    def _int_constant(self, node: ast.Node | None, what: str) -> int:
         v = self.constant(node)
         if not isinstance(v, int) or isinstance(v, bool):
             self._fail(
@@ -246,21 +258,23 @@ class Elaborator:
         return operand if node.op == "+" else ir.Unary(operand.type, "neg", operand)
 
     def _expr_Binary(self, node: ast.Binary) -> ir.Expr:
+        op = node.op
         left, right = self.expr(node.left), self.expr(node.right)
-        if node.op in _LOGIC:
-            what = f"an operand of {node.op!r}"
+        if op in _LOGIC:
+            what = f"an operand of {op!r}"
             left = self._as_bool(left, node.left, what)
             right = self._as_bool(right, node.right, what)
-            return ir.Binary(BOOL, _LOGIC[node.op], left, right)
-        if node.op in ("==", "!=") and left.type == BOOL and right.type == BOOL:
-            return ir.Binary(BOOL, _COMPARE[node.op], left, right)
-        left = self._numeric(left, node.left, node.op)
-        right = self._numeric(right, node.right, node.op)
+            return ir.Binary(BOOL, _LOGIC[op], left, right)
+        if (op == "==" or op == "!=") and left.type == BOOL and right.type == BOOL:
+            return ir.Binary(BOOL, _COMPARE[op], left, right)
+        if not (left.type.is_numeric and right.type.is_numeric):
+            self._numeric(left, node.left, op)
+            self._numeric(right, node.right, op)
         if left.type != right.type:
             left, right = self._as_float(left), self._as_float(right)
-        if node.op in _COMPARE:
-            return ir.Binary(BOOL, _COMPARE[node.op], left, right)
-        return ir.Binary(left.type, _ARITH[node.op], left, right)
+        if op in _COMPARE:
+            return ir.Binary(BOOL, _COMPARE[op], left, right)
+        return ir.Binary(left.type, _ARITH[op], left, right)
 
     def _expr_Conditional(self, node: ast.Conditional) -> ir.Expr:
         cond = self._as_bool(self.expr(node.cond), node.cond, "the condition of '?:'")
@@ -371,7 +385,7 @@ class Elaborator:
 
     def _static(self, node: ast.Decl) -> None:
         try:
-            t = Type(node.base, node.dims)
+            t = canonical(node.base, node.dims)
             init = None
             if node.init is not None:
                 if t.is_array:
@@ -393,14 +407,14 @@ class Elaborator:
             self._fail(
                 "E134", "static variables are declared at the top of the code, outside any block", node
             )
-        t = Type(node.base, node.dims)
+        t = canonical(node.base, node.dims)
         init = None
         if node.init is not None:
             init = self._coerce(self.expr(node.init), t, node.init, f"local {node.name!r}")
         self._declare(node, node.name, _Var(RefKind.LOCAL, t))
         return [ir.Local(node.line, node.name, t, init)]
 
-    def _lvalue(self, lv: ast.LValue, derivative: bool) -> tuple[ir.Target, Type, str]:
+    def _lvalue(self, lv: ast.LValue, derivative: bool) -> tuple[ir.Target, Type, RefKind]:
         """The store target of an assignment, its element type, and the kind of variable it is."""
         var = self._lookup_var(lv.name)
         if var is not None:
@@ -443,7 +457,7 @@ class Elaborator:
                 "E153", f"{name!r} is a local; only states and static variables can have derivatives", lv
             )
         if kind is RefKind.STATIC:
-            var = self._lookup_var(name)
+            var = cast(_Var, self._lookup_var(name))  # a static's binding is in the top scope
             if (derivative and var.assigned) or (not derivative and var.integrated):
                 self._mixed(lv)
             var.integrated |= derivative
@@ -473,7 +487,9 @@ class Elaborator:
             op = node.op[0]
             if not t.is_numeric:
                 self._fail("E126", f"operator {node.op!r} needs a number, {node.target.name!r} is {t}", node)
-            current = ir.Ref(t if not target.indices else self._root_type(node.target), kind, target.name)
+            current: ir.Expr = ir.Ref(
+                t if not target.indices else self._root_type(node.target), kind, target.name
+            )
             for index in target.indices:
                 current = ir.Index(current.type.element, current, index)
             value = self._numeric(value, node.value, node.op)
@@ -572,11 +588,15 @@ class Elaborator:
 
 
 # The method for each kind of node, looked up by the node's class (`_expr_Binary` for ast.Binary).
-_EXPRESSIONS = {getattr(ast, n[6:]): f for n, f in vars(Elaborator).items() if n.startswith("_expr_")}
-_STATEMENTS = {getattr(ast, n[6:]): f for n, f in vars(Elaborator).items() if n.startswith("_stmt_")}
+_EXPRESSIONS: dict[type, Callable[[Elaborator, Any], ir.Expr]] = {
+    getattr(ast, n[6:]): f for n, f in vars(Elaborator).items() if n.startswith("_expr_")
+}
+_STATEMENTS: dict[type, Callable[[Elaborator, Any], list[ir.Stmt]]] = {
+    getattr(ast, n[6:]): f for n, f in vars(Elaborator).items() if n.startswith("_stmt_")
+}
 
 
-def _literal_type(value) -> Type:
+def _literal_type(value: int | float | bool) -> Type:
     if isinstance(value, bool):
         return BOOL
     return INT if isinstance(value, int) else FLOAT
@@ -586,7 +606,7 @@ def elaborate(program: ast.Program, env: Environment, processor: str) -> Elabora
     """Type checks and lowers one parsed processor body."""
     elaborator = Elaborator(env, processor)
     try:
-        return elaborator.program(program)
+        out = elaborator.program(program)
     except RecursionError:
         elaborator.out.diagnostics.append(
             error(
@@ -596,3 +616,5 @@ def elaborate(program: ast.Program, env: Environment, processor: str) -> Elabora
             )
         )
         return elaborator.out
+    out.questions = elaborator.env.result()
+    return out
