@@ -42,6 +42,7 @@ run: install frontend
 test: install frontend browser
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
+	$(BIN)/mypy
 	cd frontend && npm run --silent typecheck && npm run --silent lint && npm test --silent
 	$(BIN)/pytest
 

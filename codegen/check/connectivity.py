@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 
 from codegen.check.rules import ARCHITECTURE, Access, KindRule
 from codegen.check.symbols import Symbols
-from codegen.diagnostics import Diagnostic, error, info, warning
+from codegen.diagnostics import Diagnostic, Location, error, info, warning
 from codegen.lang.elaborate import Elaboration
 from codegen.model.document import ModelDocument, ProcessorDecl, ProcessorKind, StateClass, StateDecl
 
@@ -23,7 +23,7 @@ def processor_diagnostics(p: ProcessorDecl, elab: Elaboration, symbols: Symbols)
     """One processor on its own: its kind, its `reads`/`writes`, and its code against those lists."""
     rule = ARCHITECTURE[p.kind]
     out: list[Diagnostic] = []
-    where = {"processor": p.name}
+    where: Location = {"processor": p.name}
     if rule.levelled and (p.level is None or p.level < 1):
         out.append(error("E030", f"{rule.title} {p.name!r} needs a level >= 1", **where))
     if not rule.levelled and p.level not in (None, 0):
@@ -55,7 +55,7 @@ def processor_diagnostics(p: ProcessorDecl, elab: Elaboration, symbols: Symbols)
                     state=base,
                     line=line,
                     column=column,
-                    **where,
+                    processor=p.name,
                 )
             )
         if base in symbols.states and not name.startswith("mates."):
@@ -69,7 +69,7 @@ def processor_diagnostics(p: ProcessorDecl, elab: Elaboration, symbols: Symbols)
                     state=name,
                     line=line,
                     column=column,
-                    **where,
+                    processor=p.name,
                 )
             )
     for name in p.reads:
@@ -79,19 +79,24 @@ def processor_diagnostics(p: ProcessorDecl, elab: Elaboration, symbols: Symbols)
                     "W047",
                     f"{name!r} is in `reads` but the code never reads it",
                     state=name.removeprefix("mates."),
-                    **where,
+                    processor=p.name,
                 )
             )
     for name in p.writes:
         if name not in elab.writes and name in symbols.states:
             out.append(
-                error("E048", f"{name!r} is in `writes` but the code never writes it", state=name, **where)
+                error(
+                    "E048",
+                    f"{name!r} is in `writes` but the code never writes it",
+                    state=name,
+                    processor=p.name,
+                )
             )
     return out
 
 
 def _declared_write(p: ProcessorDecl, name: str, rule: KindRule, symbols: Symbols) -> Diagnostic | None:
-    where = {"processor": p.name, "state": name}
+    where: Location = {"processor": p.name, "state": name}
     if name not in symbols.states:
         return error("E041", f"`writes` names {name!r}, which is not a state", **where)
     cls = symbols.states[name][0]
@@ -125,7 +130,7 @@ def _read_access(
 ) -> list[Diagnostic]:
     cls = symbols.states[name][0]
     access = rule.reads.get(cls, Access.OK)
-    where = {"processor": p.name, "state": name, "line": line, "column": column}
+    where: Location = {"processor": p.name, "state": name, "line": line, "column": column}
     if access is Access.FORBIDDEN:
         return [error("E043", f"a {rule.title} may not read the {cls} {name!r}", **where)]
     if access is Access.WARN and name not in p.writes:

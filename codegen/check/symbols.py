@@ -11,7 +11,7 @@ import hashlib
 from dataclasses import dataclass
 
 from codegen import ir
-from codegen.diagnostics import Diagnostic, error
+from codegen.diagnostics import Diagnostic, Location, error
 from codegen.lang.elaborate import Environment
 from codegen.lang.types import BOOL, FLOAT, INT, Type, canonical, parse_type
 from codegen.model.document import ModelDocument, StateClass, StateDecl, Value
@@ -91,7 +91,7 @@ def build_symbols(doc: ModelDocument, platform: Platform) -> Symbols:
 
 def _state_problems(s: StateDecl, t: Type, actuators: set[str]) -> list[Diagnostic]:
     problems = []
-    where = {"state": s.name}
+    where: Location = {"state": s.name}
     if s.state_class in (StateClass.ACTIVATION, StateClass.TARGET) and t != FLOAT:
         problems.append(error("E022", f"{s.class_} {s.name!r} must be a float, not {t}", **where))
     if s.state_class is StateClass.TARGET:
