@@ -3,7 +3,7 @@
 It builds the trees that grammar.lark and the lark callbacks build, with the same positions
 and depths, and declines (returns None) whatever it is not sure of: a syntax error, a keyword
 where lark's contextual lexer might read a name, nesting near the depth limit. Lark then parses
-that code and reports, so every diagnostic comes from the grammar. tests/codegen/test_descent.py
+that code and reports, so every diagnostic comes from the grammar. tests/codegen/lang/test_descent.py
 holds the two readers to the same trees.
 """
 

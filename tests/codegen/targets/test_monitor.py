@@ -10,7 +10,7 @@ import yaml
 from codegen.targets.monitor import FORMAT, FORMAT_VERSION, render
 from tests.codegen.models import checked, example, example_program
 
-REPO = Path(__file__).resolve().parents[2]
+REPO = Path(__file__).resolve().parents[3]
 
 ARRAYS = """
 dd: 1

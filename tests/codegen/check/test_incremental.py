@@ -10,7 +10,7 @@ from backend.bench.check import measure
 from codegen.check import Checker
 from codegen.model.synthetic import synthetic_model
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
 
 EDITS = [
     ("keep_goal", "u_keep = clamp(K_U * theta, -U_MAX, U_MAX);\nw_keep = -H * phi;"),  # drops a read

@@ -9,8 +9,8 @@ from hypothesis import strategies as st
 from codegen.lang import ast, descent
 from codegen.lang.parser import parse, parse_by_grammar
 from codegen.model.synthetic import synthetic_model
+from tests.codegen.lang.test_parser import _TOKENS
 from tests.codegen.models import example
-from tests.codegen.test_parser import _TOKENS
 
 
 def shape(x):

@@ -14,7 +14,7 @@ from codegen.targets.python import load_controller, render
 from codegen.targets.python.printer import PythonPrinter
 from tests.codegen.models import base, example_program, processor
 
-REPO = Path(__file__).resolve().parents[2]
+REPO = Path(__file__).resolve().parents[3]
 
 
 def program(doc):

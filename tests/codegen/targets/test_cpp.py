@@ -23,7 +23,7 @@ from codegen.targets.cpp.verify import Stimulus, same
 from codegen.targets.python import load_controller
 from tests.codegen.models import base, example_program, processor
 
-REPO = Path(__file__).resolve().parents[2]
+REPO = Path(__file__).resolve().parents[3]
 
 
 def test_files_headers_and_traceability():

@@ -9,7 +9,7 @@ from codegen.check import check_document
 from codegen.lang.types import FLOAT, INT
 from tests.codegen.models import base, with_code
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
 
 
 def program(doc):

@@ -19,7 +19,7 @@ from codegen.targets.docs import diagram, latex, mathml, render
 from codegen.targets.protocol import layout as protocol_layout
 from tests.codegen.random_models import models as random_models
 
-REPO = Path(__file__).resolve().parents[2]
+REPO = Path(__file__).resolve().parents[3]
 MATHML = "{http://www.w3.org/1998/Math/MathML}"
 
 # Every statement and most expression kinds of the language, in one sensor filter.

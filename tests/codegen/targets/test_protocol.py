@@ -23,7 +23,7 @@ from codegen.targets.protocol import layout, render
 from codegen.targets.protocol.layout import HEADER_SIZE, cpp_members, version_of
 from tests.codegen.models import checked, example
 
-REPO = Path(__file__).resolve().parents[2]
+REPO = Path(__file__).resolve().parents[3]
 
 MIXED = """
 dd: 1
