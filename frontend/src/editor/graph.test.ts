@@ -30,7 +30,16 @@ describe("draftToFlow", () => {
     const { nodes } = draftToFlow(draft, platform, []);
     expect(nodes.map((n) => n.id)).toEqual(["p:bearing", "p:keep", "s:ir", "s:phi", "s:u_keep", "s:u", "s:kick", "s:ghost"]);
     const n = byId(nodes);
-    expect(n.get("p:keep")?.data).toEqual({ name: "keep", kind: "elementary_target", step: undefined, errors: 0, warnings: 0, current: false });
+    expect(n.get("p:keep")?.data).toEqual({
+      name: "keep",
+      kind: "elementary_target",
+      step: undefined,
+      level: undefined,
+      pinned: false,
+      errors: 0,
+      warnings: 0,
+      current: false,
+    });
     expect(stateData(n.get("s:ir"))).toMatchObject({ cls: "sensor", unit: "m", type: "float[8]", public: false });
     expect(stateData(n.get("s:u_keep"))).toMatchObject({ cls: "target", actuator: "u", public: true });
     expect(stateData(n.get("s:ghost"))?.cls).toBe("unknown");
@@ -52,14 +61,41 @@ describe("draftToFlow", () => {
       ["read|bearing|ir", "s:ir", "p:bearing", "read", undefined, "bearing reads ir"],
       ["write|bearing|phi", "p:bearing", "s:phi", "write", undefined, "bearing writes phi"],
       ["read|keep|phi", "s:phi", "p:keep", "read", undefined, "keep reads phi"],
-      ["read|keep|mates.phi", "s:phi", "p:keep", "read", "mates", "keep reads mates.phi"],
+      ["read|keep|mates.phi", "s:phi", "p:keep", "read", "mates", "keep reads the team mates' phi"],
       ["read|keep|ghost", "s:ghost", "p:keep", "read", undefined, "keep reads ghost"],
       ["write|keep|u_keep", "p:keep", "s:u_keep", "write", undefined, "keep writes u_keep"],
       ["drive|u_keep|u", "s:u_keep", "s:u", "drive", undefined, undefined],
     ]);
     const drive = edges[edges.length - 1];
     expect([drive.deletable, drive.selectable]).toEqual([false, false]);
-    expect(edges[3].data).toEqual({ kind: "read", processor: "keep", entry: "mates.phi" });
+    expect(edges[3].data).toEqual({ kind: "read", processor: "keep", entry: "mates.phi", team: true });
+    expect(edges[2].data).toMatchObject({ entry: "phi", team: false });
+  });
+
+  it("draws a team read as an edge from the public state, once beside the plain read", () => {
+    const team: ModelDocument = {
+      states: [{ name: "ball_distance", class: "sensor_var", public: true }],
+      processors: [
+        { name: "dist", kind: "sensor_filter", reads: ["ball_dist"], writes: ["ball_distance"] },
+        { name: "striker", kind: "higher_activation", level: 2, reads: ["ball_distance", "mates.ball_distance"], writes: [] },
+      ],
+    };
+    const { nodes, edges } = draftToFlow(team, { sensors: [{ name: "ball_dist" }] }, []);
+    const teamEdges = edges.filter((e) => e.data?.kind === "read" && e.data.team);
+    expect(teamEdges.map((e) => [e.source, e.target, e.label])).toEqual([["s:ball_distance", "p:striker", "mates"]]);
+    expect(nodes.filter((n) => n.id === "s:ball_distance")).toHaveLength(1); // no node of its own
+  });
+
+  it("gives a higher activation its level, and no other kind one", () => {
+    const levelled: ModelDocument = {
+      processors: [
+        { name: "top", kind: "higher_activation", level: 2 },
+        { name: "bad", kind: "higher_activation", level: -3 },
+        { name: "act", kind: "elementary_activation", level: 4 },
+      ],
+    };
+    const levels = draftToFlow(levelled, null, []).nodes.map((n) => (n.type === "processor" ? n.data.level : null));
+    expect(levels).toEqual([2, undefined, undefined]);
   });
 
   it("draws a broken document without failing", () => {

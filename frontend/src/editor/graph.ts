@@ -1,13 +1,14 @@
 // The draft as React Flow nodes and edges: a node per processor and per state (declared, and the
 // platform's sensors and actuators), edges state -> processor for reads, processor -> state for
 // writes, target -> actuator for the generated superposition; and a drawn connection as an edit.
-import { MarkerType, type Connection, type Edge, type Node } from "@xyflow/react";
+import { MarkerType, type Connection, type Edge, type Node, type Rect } from "@xyflow/react";
 import type { Schemas } from "../api";
 import {
   actuatorsOf,
   entriesOf,
   isNamed,
   layoutOf,
+  type Named,
   listOf,
   processorsOf,
   sensorsOf,
@@ -27,6 +28,8 @@ export type ProcessorData = CheckMarks & {
   name: string;
   kind: string; // a kind of PROCESSOR_KINDS, or what a broken document says
   step: number | undefined; // its place in the schedule
+  level: number | undefined; // a higher activation's level (1 and up)
+  pinned: boolean; // kept in place by auto-layout (dragged since opening, or pinned by hand)
 };
 /** A state's class: a declared one's (STATE_CLASSES, or what a broken document says), a sensor
  * or actuator of the platform, or "unknown" for a name read or written that nothing declares. */
@@ -37,13 +40,15 @@ export type StateData = CheckMarks & {
   type: string | undefined;
   public: boolean;
   actuator: string | undefined;
+  pinned: boolean;
 };
 export type ProcessorNode = Node<ProcessorData, "processor">;
 export type StateNode = Node<StateData, "state">;
 export type EditorNode = ProcessorNode | StateNode;
 
-/** A read (state -> processor) or a write (processor -> state): `entry` as the document has it. */
-export type LinkData = { kind: "read" | "write"; processor: string; entry: string };
+/** A read (state -> processor) or a write (processor -> state): `entry` as the document has it;
+ * `team` for a read of the team mates' values of a public state (`mates.NAME`, the blackboard). */
+export type LinkData = { kind: "read" | "write"; processor: string; entry: string; team: boolean };
 /** A target bound to its actuator (the superposition writes it; not editable). */
 export type DriveData = { kind: "drive" };
 export type LinkEdge = Edge<LinkData>;
@@ -59,7 +64,7 @@ const mates = /^mates\./;
 const PLATFORM_CLASSES = ["sensor", "actuator", "unknown"];
 const UNMARKED: CheckMarks = { errors: 0, warnings: 0, current: false };
 
-type StateFacts = Omit<StateData, keyof CheckMarks | "name">;
+type StateFacts = Omit<StateData, keyof CheckMarks | "name" | "pinned">;
 
 /** The states the graph shows, name -> facts: declared ones, all actuators, the sensors that are
  * read (or all of them), and names read or written that nothing declares. */
@@ -103,15 +108,21 @@ function diagnosticCounts(diagnostics: Schemas["Diagnostic"][]): Map<string, { e
   return counts;
 }
 
+/** A higher activation's level (a whole number of 1 or more), else undefined. */
+function levelOf(p: Named): number | undefined {
+  return p.kind === "higher_activation" && typeof p.level === "number" && p.level >= 1 ? p.level : undefined;
+}
+
 /**
  * {nodes, edges} of React Flow for a draft, placed (see layout.ts). `platform` is the platform
- * document ({sensors, actuators}), `schedule` the processors' names in the checker's order.
+ * document ({sensors, actuators}), `schedule` the processors' names in the checker's order;
+ * `view`, the visible part of the drawing, is where nodes without a stored place go.
  */
 export function draftToFlow(
   draft: ModelDocument,
   platform: PlatformDocument | null,
   schedule: string[],
-  { allSensors = false }: { allSensors?: boolean } = {},
+  { allSensors = false, view = null }: { allSensors?: boolean; view?: Rect | null } = {},
 ): { nodes: EditorNode[]; edges: EditorEdge[] } {
   const processors = processorsOf(draft);
   const states = collectStates(draft, platform, allSensors);
@@ -125,15 +136,14 @@ export function draftToFlow(
   };
   for (const p of processors) {
     for (const entry of entriesOf(p.reads)) {
-      const fromMates = mates.test(entry);
+      const team = mates.test(entry);
       edge({
         id: `read|${p.name}|${entry}`,
         source: stateId(entry.replace(mates, "")),
         target: processorId(p.name),
-        ...(fromMates ? { label: "mates" } : {}),
-        ariaLabel: `${p.name} reads ${entry}`,
-        className: fromMates ? "edge-read edge-mates" : "edge-read",
-        data: { kind: "read", processor: p.name, entry },
+        ...(team ? { label: "mates" } : {}),
+        ariaLabel: team ? `${p.name} reads the team mates' ${entry.replace(mates, "")}` : `${p.name} reads ${entry}`,
+        data: { kind: "read", processor: p.name, entry, team },
       });
     }
     for (const entry of entriesOf(p.writes)) {
@@ -141,9 +151,8 @@ export function draftToFlow(
         id: `write|${p.name}|${entry}`,
         source: processorId(p.name),
         target: stateId(entry),
-        className: "edge-write",
         ariaLabel: `${p.name} writes ${entry}`,
-        data: { kind: "write", processor: p.name, entry },
+        data: { kind: "write", processor: p.name, entry, team: false },
       });
     }
   }
@@ -153,7 +162,6 @@ export function draftToFlow(
         id: `drive|${name}|${s.actuator}`,
         source: stateId(name),
         target: stateId(s.actuator),
-        className: "edge-drive",
         deletable: false,
         selectable: false,
         data: { kind: "drive" },
@@ -168,7 +176,7 @@ export function draftToFlow(
         id: processorId(p.name),
         type: "processor",
         position: origin,
-        data: { ...UNMARKED, name: p.name, kind: String(p.kind), step: undefined },
+        data: { ...UNMARKED, name: p.name, kind: String(p.kind), step: undefined, level: levelOf(p), pinned: false },
       }),
     ),
     ...[...states].map(
@@ -177,11 +185,11 @@ export function draftToFlow(
         type: "state",
         position: origin,
         deletable: !PLATFORM_CLASSES.includes(s.cls),
-        data: { ...UNMARKED, name, ...s },
+        data: { ...UNMARKED, name, ...s, pinned: false },
       }),
     ),
   ];
-  return { nodes: placeNodes(nodes, edges, layoutOf(draft), schedule), edges };
+  return { nodes: placeNodes(nodes, edges, layoutOf(draft), schedule, view), edges };
 }
 
 /** The checker's answer as the graph needs it: its diagnostics and schedule. */

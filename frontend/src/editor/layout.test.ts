@@ -107,4 +107,33 @@ describe("placeNodes", () => {
     const p = at(placeNodes(lone, [], { a: [0, 0] }, []));
     expect(p["p:b"].y).toBeGreaterThanOrEqual(90);
   });
+
+  it("puts a node without a stored place inside the visible area", () => {
+    const view = { x: 2000, y: 1000, width: 600, height: 400 };
+    const lone = [node("p:a", "processor", { name: "a", kind: "sensor_filter" }), node("p:new", "processor", { name: "new" })];
+    const p = at(placeNodes(lone, [], { a: [0, 0] }, [], view))["p:new"];
+    expect(p.x).toBeGreaterThanOrEqual(view.x);
+    expect(p.y).toBeGreaterThanOrEqual(view.y);
+    expect(p.x + SIZE.processor.w).toBeLessThanOrEqual(view.x + view.width);
+    expect(p.y + SIZE.processor.h).toBeLessThanOrEqual(view.y + 0.7 * view.height); // clear of the minimap
+    // without a view it goes below the drawing, wherever that is
+    expect(at(placeNodes(lone, [], { a: [0, 0] }, []))["p:new"].y).toBeGreaterThanOrEqual(90);
+  });
+
+  it("keeps a new node beside its neighbour when that is in view, and clear of what is there", () => {
+    const view = { x: -100, y: -100, width: 1200, height: 800 };
+    const p = at(placeNodes(nodes, edges, { bearing: [100, 50], keep: [500, 50] }, [], view));
+    expect(p["s:phi"]).toEqual({ x: 265, y: 59 }); // as without a view: right of its writer
+    const crowded = [
+      node("p:a", "processor", { name: "a", kind: "sensor_filter" }),
+      node("p:b", "processor", { name: "b", kind: "sensor_filter" }),
+      node("p:c", "processor", { name: "c", kind: "sensor_filter" }),
+    ];
+    const small = { x: 0, y: 0, width: 700, height: 160 }; // room for one row of processors
+    const q = at(placeNodes(crowded, [], { a: [16, 16] }, [], small));
+    // one goes down the column until the view's bottom, then into the next column
+    expect(q["p:b"].x).toBeGreaterThan(16 + SIZE.processor.w);
+    expect(q["p:c"].x).toBeGreaterThanOrEqual(q["p:b"].x + SIZE.processor.w);
+    expect([q["p:b"].y, q["p:c"].y].every((y) => y >= 16 && y + SIZE.processor.h <= 0.7 * 160)).toBe(true);
+  });
 });

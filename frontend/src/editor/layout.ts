@@ -2,7 +2,8 @@
 // others a place next to their neighbours, or, when nothing is placed yet, a layered layout:
 // sensors left, then sensor filters, higher and elementary activations, targets, actuators right.
 // A pure pass over nodes (as xyflow's Layouting example): nodes in, the same nodes placed out.
-import type { Node, XYPosition } from "@xyflow/react";
+// With the visible area given, a node that has no stored place is put where the user looks.
+import type { Node, Rect, XYPosition } from "@xyflow/react";
 import { PROCESSOR_KINDS } from "./edits";
 
 /** What placing needs of a node: a processor's kind, a state's class. */
@@ -29,9 +30,16 @@ const kindRank = (kind: string | undefined): number => {
 
 /**
  * `nodes` placed: joined by `edges`, given the draft's `layout` ({name: [x, y]}) and the
- * schedule's order of processors (names; the document's order where it is empty).
+ * schedule's order of processors (names; the document's order where it is empty). With `view`
+ * (the visible part of the drawing), a node without a stored place goes inside it.
  */
-export function placeNodes<N extends Placeable>(nodes: N[], edges: Link[], layout: Record<string, unknown>, schedule: string[]): N[] {
+export function placeNodes<N extends Placeable>(
+  nodes: N[],
+  edges: Link[],
+  layout: Record<string, unknown>,
+  schedule: string[],
+  view: Rect | null = null,
+): N[] {
   const known: Positions = {};
   for (const n of nodes) {
     const at = layout[n.data.name];
@@ -40,7 +48,7 @@ export function placeNodes<N extends Placeable>(nodes: N[], edges: Link[], layou
     }
   }
   const layered = layeredLayout(nodes, edges, schedule);
-  const positions = Object.keys(known).length ? besideNeighbours(nodes, edges, known, layered) : layered;
+  const positions = Object.keys(known).length ? besideNeighbours(nodes, edges, known, layered, view) : layered;
   return nodes.map((n) => ({ ...n, position: positions[n.id] ?? { x: 0, y: 0 } }));
 }
 
@@ -139,7 +147,7 @@ function layeredLayout(nodes: Placeable[], edges: Link[], schedule: string[]): P
 }
 
 /** The placed nodes stay; every other one goes beside its writer, before its readers, or below. */
-function besideNeighbours(nodes: Placeable[], edges: Link[], known: Positions, layered: Positions): Positions {
+function besideNeighbours(nodes: Placeable[], edges: Link[], known: Positions, layered: Positions, view: Rect | null): Positions {
   const { into, out } = neighbours(edges);
   const placed = new Map(Object.entries(known));
   const free = new Set(nodes.map((n) => n.id).filter((id) => !(id in known)));
@@ -183,7 +191,7 @@ function besideNeighbours(nodes: Placeable[], edges: Link[], known: Positions, l
       if (!free.has(n.id) || (n.data.cls === "actuator" && pass < 1)) continue;
       const spot = guess(n);
       if (spot) {
-        placed.set(n.id, unoccupied(spot, nodeKind(n.type), placed, nodes));
+        placed.set(n.id, view ? inView(spot, nodeKind(n.type), placed, nodes, view) : unoccupied(spot, nodeKind(n.type), placed, nodes));
         free.delete(n.id);
       }
     }
@@ -192,24 +200,62 @@ function besideNeighbours(nodes: Placeable[], edges: Link[], known: Positions, l
   for (const n of order) {
     if (!free.has(n.id)) continue;
     const p = layered[n.id] ?? { x: 0, y: 0 };
-    placed.set(n.id, unoccupied({ x: p.x, y: base + p.y }, nodeKind(n.type), placed, nodes));
+    const spot = { x: p.x, y: base + p.y };
+    placed.set(n.id, view ? inView(spot, nodeKind(n.type), placed, nodes, view) : unoccupied(spot, nodeKind(n.type), placed, nodes));
   }
   return Object.fromEntries(placed);
 }
 
+/** The node placed at `spot` whose box a node of `kind` there would touch, or undefined. */
+function hitAt(spot: XYPosition, kind: NodeKind, placed: Map<string, XYPosition>, kinds: Map<string, NodeKind>) {
+  const me = SIZE[kind];
+  return [...placed].find(([id, p]) => {
+    const other = SIZE[kinds.get(id) ?? "state"];
+    return spot.x < p.x + other.w + 6 && p.x < spot.x + me.w + 6 && spot.y < p.y + other.h + 6 && p.y < spot.y + me.h + 6;
+  });
+}
+
+const kindsOf = (nodes: Placeable[]) => new Map(nodes.map((n) => [n.id, nodeKind(n.type)]));
+
 /** `spot`, moved down until a node of `kind` there overlaps none placed before. */
 function unoccupied(spot: XYPosition, kind: NodeKind, placed: Map<string, XYPosition>, nodes: Placeable[]): XYPosition {
-  const kinds = new Map(nodes.map((n) => [n.id, nodeKind(n.type)]));
-  const me = SIZE[kind];
+  const kinds = kindsOf(nodes);
   let y = spot.y;
   for (let tries = 0; tries < 200; tries++) {
-    const hit = [...placed].find(([id, p]) => {
-      const other = SIZE[kinds.get(id) ?? "state"];
-      return spot.x < p.x + other.w + 6 && p.x < spot.x + me.w + 6 && y < p.y + other.h + 6 && p.y < y + me.h + 6;
-    });
+    const hit = hitAt({ x: spot.x, y }, kind, placed, kinds);
     if (!hit) break;
     const [id, p] = hit;
     y = p.y + SIZE[kinds.get(id) ?? "state"].h + 8;
   }
   return { x: spot.x, y };
+}
+
+const MARGIN = 16; // px kept free inside the edges of the view
+const OPEN_PART = 0.7; // of the view's height: its bottom has the legend and the minimap over it
+
+/**
+ * `spot` when it lies in the open part of `view` (the top 70 %), else that part's middle; moved
+ * to the first free place there: down the column, then in the next columns to the right. When
+ * the view is full, the spot it started from.
+ */
+function inView(spot: XYPosition, kind: NodeKind, placed: Map<string, XYPosition>, nodes: Placeable[], view: Rect): XYPosition {
+  const kinds = kindsOf(nodes);
+  const me = SIZE[kind];
+  const left = view.x + MARGIN;
+  const top = view.y + MARGIN;
+  const right = Math.max(left, view.x + view.width - MARGIN - me.w);
+  const bottom = Math.max(top, view.y + view.height * OPEN_PART - me.h);
+  const inside = spot.x >= left && spot.x <= right && spot.y >= top && spot.y <= bottom;
+  const start = inside ? spot : { x: Math.round((left + right) / 2), y: Math.round((top + bottom) / 2) };
+  for (let x = start.x, y = start.y; x <= right; ) {
+    const hit = hitAt({ x, y }, kind, placed, kinds);
+    if (!hit) return { x, y };
+    const [id, p] = hit;
+    y = p.y + SIZE[kinds.get(id) ?? "state"].h + 8;
+    if (y > bottom) {
+      x += me.w + 24;
+      y = top;
+    }
+  }
+  return start;
 }
