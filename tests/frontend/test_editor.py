@@ -12,11 +12,15 @@ from backend.crud import users
 from tests.frontend.conftest import PASSWORD
 
 
-def open_model(page, name="goalkeeper"):
-    """Open a model from the list; answers its id once the live validation is connected."""
+def open_model(page, name="goalkeeper", fit=True):
+    """Open a model from the list; answers its id once the live validation is connected. With
+    `fit`, the whole graph is brought into view (it opens at a zoom where names are readable, so
+    far nodes start off-screen; these tests reach nodes all over it)."""
     page.get_by_test_id("models").get_by_role("link", name=name).click()
     expect(page).to_have_url(re.compile(r"#/models/\d+$"))
     expect(page.get_by_test_id("live-status")).to_have_text("live")
+    if fit:
+        page.get_by_role("button", name="Fit", exact=True).click()
     return int(page.url.rsplit("/", 1)[1])
 
 

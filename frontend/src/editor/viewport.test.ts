@@ -25,7 +25,7 @@ describe("openingViewport", () => {
     expect(viewport.zoom).toBe(READABLE_ZOOM);
     const shown = visibleRect(viewport, pane);
     expect(shown.x).toBeCloseTo(-40 - 24);
-    expect(shown.y).toBeCloseTo(10 - 24);
+    expect(shown.y).toBeCloseTo(10 - 56); // below the toolbar
   });
 });
 

@@ -11,6 +11,7 @@ export const READABLE_PX = 12;
 export const READABLE_ZOOM = READABLE_PX / NAME_PX;
 const MAX_FIT_ZOOM = 1.5; // a small model is not blown up beyond this
 const PADDING = 24; // px of screen around the drawing
+const TOOLBAR = 56; // px at the pane's top that the graph's toolbar covers
 
 /** What the opening view needs of a node: where it is, its type, its measured size if known. */
 export interface Boxed {
@@ -35,7 +36,8 @@ export function boundsOf(nodes: Boxed[]): Rect {
 
 /**
  * The viewport to open a drawing of `bounds` in a pane of `pane` px: the whole drawing, centred,
- * when it fits at a readable zoom (`fits`), else the readable zoom on its top-left corner.
+ * when it fits at a readable zoom (`fits`), else the readable zoom on its top-left corner (below
+ * the toolbar).
  */
 export function openingViewport(bounds: Rect, pane: { width: number; height: number }): { viewport: Viewport; fits: boolean } {
   const room = { width: Math.max(1, pane.width - 2 * PADDING), height: Math.max(1, pane.height - 2 * PADDING) };
@@ -46,7 +48,7 @@ export function openingViewport(bounds: Rect, pane: { width: number; height: num
     return { viewport: { x, y, zoom: fit }, fits: true };
   }
   const zoom = READABLE_ZOOM;
-  return { viewport: { x: PADDING - bounds.x * zoom, y: PADDING - bounds.y * zoom, zoom }, fits: false };
+  return { viewport: { x: PADDING - bounds.x * zoom, y: TOOLBAR - bounds.y * zoom, zoom }, fits: false };
 }
 
 /** The part of the drawing a pane of `pane` px shows at `viewport`, in the drawing's coordinates. */
