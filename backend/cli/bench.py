@@ -5,7 +5,7 @@ Each module in BENCHES has `register(subparsers)` adding its parser and setting 
 
 import importlib
 
-BENCHES = ["check", "codegen", "sim", "service"]
+BENCHES = ["check", "codegen", "sim", "service", "editor"]
 
 
 def register(subparsers) -> None:
