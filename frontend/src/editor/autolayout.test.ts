@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { autoLayout, stagesOf, type Layable } from "./autolayout";
+import { autoLayout, ELK_MAX_NODES, stagesOf, type Layable } from "./autolayout";
 
 const node = (id: string, type: "processor" | "state", data: Layable["data"]): Layable => ({
   id,
@@ -91,5 +91,24 @@ describe("autoLayout", () => {
     const phi = places["s:phi"];
     const apart = phi.y >= pinnedAt.y + 48 || phi.y + 30 <= pinnedAt.y || phi.x >= pinnedAt.x + 140 || phi.x + 120 <= pinnedAt.x;
     expect(apart).toBe(true);
+  });
+
+  it("lays out a graph too big for ELK with the quick layered pass, in the same stages", async () => {
+    const big: Layable[] = [];
+    const links = [];
+    for (let i = 0; big.length <= ELK_MAX_NODES; i++) {
+      big.push(node(`s:in${i}`, "state", { name: `in${i}`, cls: "sensor" }));
+      big.push(node(`p:f${i}`, "processor", { name: `f${i}`, kind: "sensor_filter" }));
+      big.push(node(`s:v${i}`, "state", { name: `v${i}`, cls: "sensor_var" }));
+      big.push(node(`p:t${i}`, "processor", { name: `t${i}`, kind: "elementary_target" }));
+      links.push({ source: `s:in${i}`, target: `p:f${i}` }, { source: `p:f${i}`, target: `s:v${i}` }, { source: `s:v${i}`, target: `p:t${i}` });
+    }
+    const started = performance.now();
+    const places = await autoLayout(big, links, new Set());
+    expect(performance.now() - started).toBeLessThan(1000);
+    expect(Object.keys(places)).toHaveLength(big.length);
+    const xs = (prefix: string) => big.filter((n) => n.id.startsWith(prefix)).map((n) => places[n.id].x);
+    expect(Math.max(...xs("s:in"))).toBeLessThan(Math.min(...xs("p:f")));
+    expect(Math.max(...xs("p:f"))).toBeLessThan(Math.min(...xs("p:t")));
   });
 });

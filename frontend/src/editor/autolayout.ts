@@ -1,9 +1,12 @@
 // Auto-layout on demand: ELK's layered algorithm, left to right, with the Dual Dynamics stages as
 // partitions that ELK keeps in order: sensors, sensor filters, higher levels (the highest first),
 // activation dynamics, target dynamics, actuators. A state goes with the processor that writes it.
+// ELK runs on the page's thread and is slow on big graphs (seconds at 270 nodes, minutes at 800),
+// so past ELK_MAX_NODES the quick layered pass of layout.ts places them instead (the same stages,
+// without ELK's crossing reduction).
 import ELK, { type ElkNode } from "elkjs/lib/elk.bundled.js";
 import type { XYPosition } from "@xyflow/react";
-import { SIZE, type Placeable } from "./layout";
+import { placeNodes, SIZE, type Placeable } from "./layout";
 
 /** What auto-layout needs of a node: its kind or class, a higher activation's level, its size. */
 export type Layable = Placeable & { data: { level?: number } };
@@ -16,14 +19,19 @@ export interface LayoutLink {
 
 const elk = new ELK();
 
-// Fixed options (a fixed seed, the model order as the tie-break), so that a model lays out the
-// same way every time.
+/** The most nodes ELK lays out; a bigger graph gets the quick layered pass. */
+export const ELK_MAX_NODES = 300;
+
+// Fixed options (a fixed seed), so that a model lays out the same way every time; one sweep of
+// crossing reduction (thoroughness 1) and polyline routing (the edges' routes are not used) keep
+// it quick.
 const OPTIONS = {
   "elk.algorithm": "layered",
   "elk.direction": "RIGHT",
   "elk.partitioning.activate": "true",
   "elk.randomSeed": "1",
-  "elk.layered.considerModelOrder.strategy": "NODES_AND_EDGES",
+  "elk.layered.thoroughness": "1",
+  "elk.edgeRouting": "POLYLINE",
   "elk.layered.spacing.nodeNodeBetweenLayers": "50",
   "elk.spacing.nodeNode": "14",
   "elk.separateConnectedComponents": "false",
@@ -84,12 +92,12 @@ const sizeOf = (n: Layable) => {
 const overlaps = (a: XYPosition & { w: number; h: number }, b: XYPosition & { w: number; h: number }) =>
   a.x < b.x + b.w + 6 && b.x < a.x + a.w + 6 && a.y < b.y + b.h + 6 && b.y < a.y + a.h + 6;
 
-/**
- * New places (id -> position) for every node not in `pinned` (ids), laid out in stages (see
- * `stagesOf`). Pinned nodes stay where they are, and a laid-out node that would overlap one
- * moves down until it does not.
- */
-export async function autoLayout(nodes: Layable[], edges: LayoutLink[], pinned: Set<string>): Promise<Record<string, XYPosition>> {
+/** Every node's place by ELK, or by layout.ts's layered pass past ELK_MAX_NODES. */
+async function laidOut(nodes: Layable[], edges: LayoutLink[]): Promise<Map<string, XYPosition>> {
+  if (nodes.length > ELK_MAX_NODES) {
+    const placed = placeNodes(nodes, edges.filter((e) => !isTeam(e)), {}, []);
+    return new Map(placed.map((n) => [n.id, n.position]));
+  }
   const stages = stagesOf(nodes, edges);
   const ids = new Set(nodes.map((n) => n.id));
   const graph: ElkNode = {
@@ -105,13 +113,23 @@ export async function autoLayout(nodes: Layable[], edges: LayoutLink[], pinned: 
       .map((e, i) => ({ id: `e${i}`, sources: [e.source], targets: [e.target] })),
   };
   const laid = await elk.layout(graph);
+  return new Map((laid.children ?? []).map((child) => [child.id, { x: Math.round(child.x ?? 0), y: Math.round(child.y ?? 0) }]));
+}
+
+/**
+ * New places (id -> position) for every node not in `pinned` (ids), laid out in stages (see
+ * `stagesOf`). Pinned nodes stay where they are, and a laid-out node that would overlap one
+ * moves down until it does not.
+ */
+export async function autoLayout(nodes: Layable[], edges: LayoutLink[], pinned: Set<string>): Promise<Record<string, XYPosition>> {
+  const laid = await laidOut(nodes, edges);
   const fixed = nodes.filter((n) => pinned.has(n.id)).map((n) => ({ ...n.position, w: sizeOf(n).width, h: sizeOf(n).height }));
   const places: Record<string, XYPosition> = {};
   const byId = new Map(nodes.map((n) => [n.id, n]));
-  for (const child of laid.children ?? []) {
-    const n = byId.get(child.id);
+  for (const [id, at] of laid) {
+    const n = byId.get(id);
     if (!n || pinned.has(n.id)) continue;
-    const box = { x: Math.round(child.x ?? 0), y: Math.round(child.y ?? 0), w: sizeOf(n).width, h: sizeOf(n).height };
+    const box = { ...at, w: sizeOf(n).width, h: sizeOf(n).height };
     for (let hit = fixed.find((f) => overlaps(box, f)); hit; hit = fixed.find((f) => overlaps(box, f))) {
       box.y = hit.y + hit.h + 8;
     }
