@@ -1,7 +1,8 @@
 // The node editor of a stored model: the hypergraph of the draft, the selected processor's code,
 // live validation of every change, and saving as a new revision. The draft lives here and only
-// here changes; nothing but "Load head" (after asking) ever replaces it.
-import { useCallback, useEffect, useMemo, useRef, useState } from "react";
+// here changes, each change through `change`, one step of the undo history (draft.ts); nothing but
+// undo, redo and "Load head" (after asking) puts another document in its place.
+import { useCallback, useEffect, useMemo, useState } from "react";
 import { client, okKeepingFloats, type Schemas } from "../api";
 import { DiagnosticTable, ScheduleList } from "../check/Diagnostics";
 import { useLeaveGuard } from "../routes";
@@ -15,9 +16,11 @@ import {
   type ModelDocument,
   type PlatformDocument,
 } from "./document";
+import { useDraft } from "./draft";
 import * as edits from "./edits";
 import type { EditorEdge, EditorNode, ConnectionEdit } from "./graph";
 import GraphView, { type Selection } from "./GraphView";
+import { useCommandKeys, type Command } from "./keys";
 import { useLiveCheck } from "./live";
 import { nameProblem } from "./names";
 import ProcessorPanel from "./ProcessorPanel";
@@ -66,25 +69,43 @@ function useLeaveWarning(dirty: boolean) {
 
 const message = (e: unknown) => (e instanceof Error ? e.message : String(e));
 
+/** How a change reaches the checker: the whole draft, nothing (moves; code goes as typed), and
+ * the history group it joins (one step for a run of typing). */
+interface ChangeOptions {
+  check?: "document" | "none";
+  group?: string;
+}
+
+function UndoButtons({ undo, redo }: { undo: (() => void) | null; redo: (() => void) | null }) {
+  return (
+    <span className={styles.history}>
+      <button type="button" title="Undo the last change of the draft (Ctrl+Z)" disabled={!undo} onClick={undo ?? undefined}>
+        ↶ Undo
+      </button>
+      <button
+        type="button"
+        title="Redo the change undone last (Ctrl+Shift+Z or Ctrl+Y)"
+        disabled={!redo}
+        onClick={redo ?? undefined}
+      >
+        ↷ Redo
+      </button>
+    </span>
+  );
+}
+
 export default function Editor({ modelId }: { modelId: number }) {
   const [model, setModel] = useState<Schemas["ModelDetail"] | null>(null);
   const [platform, setPlatform] = useState<PlatformDocument | null>(null);
   const [loadError, setLoadError] = useState<string | null>(null);
-  const [draft, setDraft] = useState<ModelDocument | null>(null);
-  const draftRef = useRef<ModelDocument | null>(null);
+  const { draft, draftRef, codeKey, set: setDraft, load: loadDraft, replace: replaceDraft, ...history } = useDraft();
   const [selection, setSelection] = useState<Selection | null>(null);
-  const [codeKey, setCodeKey] = useState(0); // a new one re-creates the code editor: the draft was replaced
   const [allSensors, setAllSensors] = useState(false);
   const [reveal, setReveal] = useState<Schemas["Diagnostic"] | null>(null); // whose place the code editor shows
 
-  const replaceDraft = useCallback((document: ModelDocument) => {
-    draftRef.current = document;
-    setDraft(document);
-    setCodeKey((k) => k + 1);
-  }, []);
   const saving = useSaving(modelId, draftRef, replaceDraft);
   const { loaded: savedAs } = saving;
-  const { client: live, check, setCheck, connection, error: liveError, sent, overtaken } = useLiveCheck(
+  const { client: liveRef, check, setCheck, connection, error: liveError, sent, overtaken } = useLiveCheck(
     modelId,
     model !== null,
     draftRef,
@@ -110,7 +131,7 @@ export default function Editor({ modelId }: { modelId: number }) {
         if (request.signal.aborted) return;
         setPlatform(found);
         setCheck(detail.check);
-        replaceDraft(detail.document);
+        loadDraft(detail.document);
         savedAs(detail.revision.id, detail.document);
         setModel(detail);
       } catch (e) {
@@ -120,36 +141,43 @@ export default function Editor({ modelId }: { modelId: number }) {
     return () => {
       request.abort();
     };
-  }, [modelId, replaceDraft, savedAs, setCheck]);
+  }, [modelId, loadDraft, savedAs, setCheck]);
 
-  /** A structural change: the whole draft goes to the checker. */
+  /** Every change of the draft: one step of the undo history; the whole draft goes to the checker
+   * unless `check` says otherwise. */
   const change = useCallback(
-    (edit: (draft: ModelDocument) => ModelDocument) => {
-      if (draftRef.current === null) return;
-      const next = edit(draftRef.current);
-      if (next === draftRef.current) return;
-      draftRef.current = next;
-      setDraft(next);
-      live.current?.sendDocument();
+    (edit: (draft: ModelDocument) => ModelDocument, { check: checking = "document", group }: ChangeOptions = {}) => {
+      if (setDraft(edit, group) && checking === "document") liveRef.current?.sendDocument();
     },
-    [live],
+    [setDraft, liveRef],
   );
-  const onMoved = useCallback((positions: Record<string, edits.Point>) => {
-    if (draftRef.current === null) return;
-    const next = edits.setPositions(draftRef.current, positions); // positions need no check
-    draftRef.current = next;
-    setDraft(next);
-  }, []);
+  const onMoved = useCallback(
+    (positions: Record<string, edits.Point>) => {
+      change((d) => edits.setPositions(d, positions), { check: "none" }); // positions need no check
+    },
+    [change],
+  );
   const onCode = useCallback(
     (name: string, code: string) => {
-      if (draftRef.current === null) return;
-      const next = edits.setCode(draftRef.current, name, code);
-      draftRef.current = next;
-      setDraft(next);
-      live.current?.sendCode(name, code);
+      change((d) => edits.setCode(d, name, code), { check: "none", group: `code:${name}` });
+      liveRef.current?.sendCode(name, code);
     },
-    [live],
+    [change, liveRef],
   );
+  /** Undo or redo one step: the draft the history gives goes to the checker whole. */
+  const undo = () => {
+    if (history.undo()) liveRef.current?.sendDocument();
+  };
+  const redo = () => {
+    if (history.redo()) liveRef.current?.sendDocument();
+  };
+  const runCommand = (command: Command): boolean => {
+    if (command === "undo") undo();
+    else if (command === "redo") redo();
+    else return false;
+    return true;
+  };
+  useCommandKeys(runCommand);
   /** Rename processor or state `from` (`type`) to `to`: why not, or null once it is done. */
   const onRename = useCallback(
     (type: Selection["type"], from: string, to: string): string | null => {
@@ -161,7 +189,7 @@ export default function Editor({ modelId }: { modelId: number }) {
       setReveal(null);
       return null;
     },
-    [change, platform],
+    [change, draftRef, platform],
   );
   const onEdit = useCallback(
     (edit: ConnectionEdit) => {
@@ -209,6 +237,7 @@ export default function Editor({ modelId }: { modelId: number }) {
     <div className={styles.editor} data-testid="editor">
       <header className={styles.bar}>
         <h2>{model.name}</h2>
+        <UndoButtons undo={history.canUndo ? undo : null} redo={history.canRedo ? redo : null} />
         <SavePanel
           dirty={dirty}
           busy={saving.status.busy}
@@ -219,7 +248,7 @@ export default function Editor({ modelId }: { modelId: number }) {
           conflict={saving.status.conflict}
           onSave={saving.save}
           onLoadHead={async () => {
-            if (await saving.loadHead(model.default_branch)) live.current?.sendDocument();
+            if (await saving.loadHead(model.default_branch)) liveRef.current?.sendDocument();
           }}
         />
         <label className={styles.toggle}>
