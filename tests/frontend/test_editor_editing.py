@@ -79,3 +79,98 @@ def test_typing_is_one_step_and_undo_outlives_a_save(signed_in):
     page.keyboard.press("Control+y")
     expect(code_editor(page)).to_contain_text("w_avoid = 0.0; // still")
     expect(page.get_by_test_id("base")).not_to_contain_text("unsaved changes")
+
+
+def selected_nodes(page):
+    return page.locator(".react-flow__node.selected")
+
+
+def test_shift_click_box_select_and_select_all_pick_several_and_their_delete_is_undone(signed_in):
+    page = signed_in
+    open_model(page)
+    select_node(page, "keep_goal")
+    select_node(page, "keep_goal_act", modifiers=["Shift"])
+    expect(selected_nodes(page)).to_have_count(2)
+    page.keyboard.press("Delete")
+    for name in ("keep_goal", "keep_goal_act"):
+        expect(page.get_by_test_id(f"processor-{name}")).to_have_count(0)
+    page.keyboard.press("Control+z")  # one step brings both back
+    for name in ("keep_goal", "keep_goal_act"):
+        expect(page.get_by_test_id(f"processor-{name}")).to_be_visible()
+
+    click_empty_graph(page)
+    expect(selected_nodes(page)).to_have_count(0)
+    page.keyboard.press("Control+a")
+    expect(selected_nodes(page)).to_have_count(page.locator(".react-flow__node").count())
+
+    click_empty_graph(page)
+    box = page.locator('.react-flow__node[data-id="p:goal_line"]').bounding_box()
+    graph = page.get_by_test_id("graph").bounding_box()
+    page.keyboard.down("Shift")  # Shift and a drag over the background: a selection box
+    page.mouse.move(graph["x"] + 4, graph["y"] + 4)
+    page.mouse.down()
+    page.mouse.move(box["x"] + box["width"] + 20, box["y"] + box["height"] + 20, steps=8)
+    page.mouse.up()
+    page.keyboard.up("Shift")
+    expect(selected_nodes(page).get_by_test_id("processor-goal_line")).to_be_visible()
+
+
+def grant_clipboard(page, service):
+    page.context.grant_permissions(["clipboard-read", "clipboard-write"], origin=service.http)
+
+
+def test_a_selection_copied_in_one_model_pastes_into_another_with_fresh_names(signed_in, service):
+    page = signed_in
+    grant_clipboard(page, service)
+    open_model(page)
+    select_node(page, "avoid_act")
+    select_node(page, "avoid_obstacle", modifiers=["Shift"])
+    page.keyboard.press("Control+c")
+    expect(page.get_by_test_id("edit-notice")).to_have_text(
+        "copied avoid_act, avoid_obstacle, a_avoid, u_avoid, w_avoid"
+    )
+    copied = page.evaluate("navigator.clipboard.readText()")
+    assert copied.startswith("# DD-Designer: 2 processors and 3 states of goalkeeper\n"), copied
+    assert "reads: [ f_avoid ]" in copied and "GAMMA: 0.1" in copied
+
+    page.get_by_role("link", name="Models").click()
+    other = open_model(page, "field_player")
+    click_empty_graph(page)
+    page.keyboard.press("Control+v")
+    # field_player has an avoid_act and the states a_avoid, u_avoid, w_avoid already.
+    for name in ("avoid_act_2", "avoid_obstacle"):
+        expect(page.get_by_test_id(f"processor-{name}")).to_be_visible()
+        expect(page.get_by_test_id(f"processor-{name}")).to_be_in_viewport()
+    expect(page.get_by_role("group", name="avoid_act_2 reads f_avoid")).to_have_count(1)
+    expect(selected_nodes(page)).to_have_count(5)  # what was pasted, to move it on together
+    save(page, "the keeper's corner behavior")
+    expect(page.get_by_role("status")).to_contain_text("saved as revision")
+    _, stored = head_document(page, other)
+    processors = {p["name"]: p for p in stored["processors"]}
+    assert processors["avoid_act_2"]["writes"] == ["a_avoid_2"]
+    assert processors["avoid_act_2"]["code"] == "a_avoid_2' = (-a_avoid_2 + f_avoid) / GAMMA;\n"
+    assert processors["avoid_obstacle"]["writes"] == ["u_avoid_2", "w_avoid_2"]
+    assert processors["avoid_obstacle"]["code"] == "u_avoid_2 = 0.0;\nw_avoid_2 = 0.0;\n"
+    assert processors["avoid_act"]["writes"] == ["a_avoid"]  # field_player's own are as they were
+    assert stored["parameters"]["GAMMA"] == 0.15  # the model's own value of a parameter it has
+
+
+def test_cut_removes_what_paste_and_duplicate_bring_back_under_fresh_names(signed_in, service):
+    page = signed_in
+    grant_clipboard(page, service)
+    open_model(page)
+    select_node(page, "home")
+    page.keyboard.press("Control+x")
+    expect(page.get_by_test_id("processor-home")).to_have_count(0)
+    expect(page.get_by_test_id("state-u_home")).to_have_count(0)  # its states went with it
+    click_empty_graph(page)
+    page.keyboard.press("Control+v")
+    expect(page.get_by_test_id("processor-home")).to_be_visible()  # the same names: they are free again
+    expect(page.get_by_role("group", name="home writes u_home")).to_have_count(1)
+    select_node(page, "home")
+    page.keyboard.press("Control+d")
+    expect(page.get_by_test_id("processor-home_2")).to_be_visible()
+    expect(page.get_by_role("group", name="home_2 writes u_home_2")).to_have_count(1)
+    expect(page.get_by_test_id("check-verdict")).not_to_have_text("not checked yet")
+    page.keyboard.press("Control+z")
+    expect(page.get_by_test_id("processor-home_2")).to_have_count(0)

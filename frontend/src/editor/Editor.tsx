@@ -2,11 +2,12 @@
 // live validation of every change, and saving as a new revision. The draft lives here and only
 // here changes, each change through `change`, one step of the undo history (draft.ts); nothing but
 // undo, redo and "Load head" (after asking) puts another document in its place.
-import { useCallback, useEffect, useMemo, useState } from "react";
+import { useCallback, useEffect, useMemo, useRef, useState } from "react";
 import { client, okKeepingFloats, type Schemas } from "../api";
 import { DiagnosticTable, ScheduleList } from "../check/Diagnostics";
 import { useLeaveGuard } from "../routes";
 import { StatusLine } from "./CheckPanel";
+import * as clipboard from "./clipboard";
 import {
   actuatorsOf,
   findProcessor,
@@ -19,7 +20,7 @@ import {
 import { useDraft } from "./draft";
 import * as edits from "./edits";
 import type { EditorEdge, EditorNode, ConnectionEdit } from "./graph";
-import GraphView, { type Selection } from "./GraphView";
+import GraphView, { type GraphControl, type Selection } from "./GraphView";
 import { useCommandKeys, type Command } from "./keys";
 import { useLiveCheck } from "./live";
 import { nameProblem } from "./names";
@@ -76,6 +77,14 @@ interface ChangeOptions {
   group?: string;
 }
 
+/** The processors and declared states among the nodes selected in the graph. */
+function pickedOf(nodes: EditorNode[], draft: ModelDocument): clipboard.Picked {
+  return {
+    processors: nodes.flatMap((n) => (n.type === "processor" ? [n.data.name] : [])),
+    states: nodes.flatMap((n) => (n.type === "state" && findState(draft, n.data.name) ? [n.data.name] : [])),
+  };
+}
+
 function UndoButtons({ undo, redo }: { undo: (() => void) | null; redo: (() => void) | null }) {
   return (
     <span className={styles.history}>
@@ -100,6 +109,8 @@ export default function Editor({ modelId }: { modelId: number }) {
   const [loadError, setLoadError] = useState<string | null>(null);
   const { draft, draftRef, codeKey, set: setDraft, load: loadDraft, replace: replaceDraft, ...history } = useDraft();
   const [selection, setSelection] = useState<Selection | null>(null);
+  const graph = useRef<GraphControl>(null);
+  const [editNotice, setEditNotice] = useState<string | null>(null); // what copy, cut or paste did
   const [allSensors, setAllSensors] = useState(false);
   const [reveal, setReveal] = useState<Schemas["Diagnostic"] | null>(null); // whose place the code editor shows
 
@@ -171,11 +182,77 @@ export default function Editor({ modelId }: { modelId: number }) {
   const redo = () => {
     if (history.redo()) liveRef.current?.sendDocument();
   };
+
+  /** The selection's processors and declared states, or null when none is selected. */
+  const picked = (): clipboard.Picked | null => {
+    const nodes = graph.current?.selected() ?? [];
+    const found = draftRef.current ? pickedOf(nodes, draftRef.current) : null;
+    return found && (found.processors.length || found.states.length) ? found : null;
+  };
+  /** `fragment` pasted into the draft in the visible area, the pasted nodes selected. */
+  const pasteFragment = (fragment: clipboard.Fragment) => {
+    const into = draftRef.current;
+    if (into === null) return;
+    const check = (name: string, processor: boolean) => nameProblem(name, into, platform, { processor });
+    const at = graph.current?.visibleCentre() ?? [0, 0];
+    const pasted = clipboard.paste(into, fragment, check, at);
+    change(() => pasted.draft);
+    graph.current?.selectNext(pasted.names);
+    setEditNotice(`pasted ${pasted.names.join(", ")}`);
+  };
+  const copy = async (what: clipboard.Picked, verb: string) => {
+    if (draftRef.current === null) return;
+    const fragment = clipboard.fragmentOf(draftRef.current, what);
+    try {
+      await navigator.clipboard.writeText(clipboard.fragmentText(fragment, model?.name ?? "a model"));
+      setEditNotice(`${verb} ${[...fragment.processors, ...fragment.states].map((n) => n.name).join(", ")}`);
+    } catch (e) {
+      setEditNotice(`not ${verb}: the clipboard cannot be written (${message(e)})`);
+    }
+  };
+  const pasteClipboard = async () => {
+    let text: string;
+    try {
+      text = await navigator.clipboard.readText();
+    } catch (e) {
+      setEditNotice(`nothing pasted: the clipboard cannot be read (${message(e)})`);
+      return;
+    }
+    const fragment = clipboard.readFragment(text);
+    if (fragment) pasteFragment(fragment);
+    else setEditNotice("nothing pasted: the clipboard holds no processors or states of the model format");
+  };
+  /** A keyboard command; false leaves the key to the browser (Ctrl+C with nothing selected copies text). */
   const runCommand = (command: Command): boolean => {
-    if (command === "undo") undo();
-    else if (command === "redo") redo();
-    else return false;
-    return true;
+    const selected = picked();
+    switch (command) {
+      case "undo":
+        undo();
+        return true;
+      case "redo":
+        redo();
+        return true;
+      case "selectAll":
+        graph.current?.selectAll();
+        return true;
+      case "paste":
+        void pasteClipboard();
+        return true;
+      case "copy":
+      case "cut":
+      case "duplicate":
+        if (!selected) return false;
+        if (command === "copy") void copy(selected, "copied");
+        if (command === "cut") {
+          void copy(selected, "cut");
+          change((d) => clipboard.withoutFragment(d, selected));
+          setSelection(null);
+        }
+        if (command === "duplicate" && draftRef.current) pasteFragment(clipboard.fragmentOf(draftRef.current, selected));
+        return true;
+      default:
+        return false;
+    }
   };
   useCommandKeys(runCommand);
   /** Rename processor or state `from` (`type`) to `to`: why not, or null once it is done. */
@@ -238,6 +315,11 @@ export default function Editor({ modelId }: { modelId: number }) {
       <header className={styles.bar}>
         <h2>{model.name}</h2>
         <UndoButtons undo={history.canUndo ? undo : null} redo={history.canRedo ? redo : null} />
+        {editNotice && (
+          <span className="muted" data-testid="edit-notice" aria-live="polite">
+            {editNotice}
+          </span>
+        )}
         <SavePanel
           dirty={dirty}
           busy={saving.status.busy}
@@ -274,6 +356,7 @@ export default function Editor({ modelId }: { modelId: number }) {
           onEdit={onEdit}
           onDelete={onDelete}
           onMoved={onMoved}
+          ref={graph}
         />
         <aside className={side.side}>
           {processor && (

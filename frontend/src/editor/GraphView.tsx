@@ -11,9 +11,10 @@ import {
   type OnConnect,
   type OnDelete,
   type OnNodeDrag,
+  type ReactFlowInstance,
 } from "@xyflow/react";
 import "@xyflow/react/style.css";
-import { useCallback, useEffect, useMemo, useRef, useState } from "react";
+import { useCallback, useEffect, useImperativeHandle, useMemo, useRef, useState, type Ref } from "react";
 import { layoutOf, type ModelDocument, type PlatformDocument } from "./document";
 import type { Point } from "./edits";
 import {
@@ -35,6 +36,15 @@ import styles from "./GraphView.module.css";
 export interface Selection {
   type: "processor" | "state";
   name: string;
+}
+
+/** What the editor asks of the view: the nodes selected, selecting all or the nodes of names that
+ * the next drawing shows (pasted ones), and the middle of the visible area in flow coordinates. */
+export interface GraphControl {
+  selected: () => EditorNode[];
+  selectAll: () => void;
+  selectNext: (names: string[]) => void;
+  visibleCentre: () => Point;
 }
 
 /** What the view keeps of an item across drawings. */
@@ -81,9 +91,21 @@ interface Props {
   onEdit: (edit: ConnectionEdit) => void;
   onDelete: (removed: { nodes: EditorNode[]; edges: EditorEdge[] }) => void;
   onMoved: (positions: Record<string, Point>) => void;
+  ref?: Ref<GraphControl>;
 }
 
-export default function GraphView({ draft, platform, check, allSensors, selection, onSelect, onEdit, onDelete, onMoved }: Props) {
+export default function GraphView({
+  draft,
+  platform,
+  check,
+  allSensors,
+  selection,
+  onSelect,
+  onEdit,
+  onDelete,
+  onMoved,
+  ref,
+}: Props) {
   // Typing code changes the draft but not the drawing: the graph is placed again only when the
   // structure, the layout or the schedule changes, and only decorated when the diagnostics do.
   const structure = structureKey(draft);
@@ -108,10 +130,15 @@ export default function GraphView({ draft, platform, check, allSensors, selectio
   // A new drawing is merged into what React Flow shows as it renders (React's way to adjust state
   // to a changed prop: https://react.dev/learn/you-might-not-need-an-effect).
   const [drawn, setDrawn] = useState(flow);
+  const [selectNext, setSelectNext] = useState<Set<string> | null>(null);
   if (drawn !== flow) {
     setDrawn(flow);
-    setNodes((previous) => merge(previous, flow.nodes));
+    setNodes((previous) => {
+      const merged = merge(previous, flow.nodes);
+      return selectNext ? merged.map((n) => ({ ...n, selected: selectNext.has(n.data.name) })) : merged;
+    });
     setEdges((previous) => merge(previous, flow.edges));
+    if (selectNext) setSelectNext(null);
   }
 
   const classes = useMemo(
@@ -160,8 +187,30 @@ export default function GraphView({ draft, platform, check, allSensors, selectio
     [onMoved],
   );
 
+  const instance = useRef<ReactFlowInstance<EditorNode, EditorEdge> | null>(null);
+  const box = useRef<HTMLDivElement>(null);
+  useImperativeHandle(
+    ref,
+    () => ({
+      selected: () => shown.current.filter((n) => n.selected),
+      selectAll: () => {
+        setNodes((nds) => nds.map((n) => (n.selected ? n : { ...n, selected: true })));
+      },
+      selectNext: (names) => {
+        setSelectNext(new Set(names));
+      },
+      visibleCentre: () => {
+        const rect = box.current?.getBoundingClientRect();
+        const centre = { x: rect ? rect.left + rect.width / 2 : 0, y: rect ? rect.top + rect.height / 2 : 0 };
+        const at = instance.current?.screenToFlowPosition(centre) ?? centre;
+        return [at.x, at.y];
+      },
+    }),
+    [],
+  );
+
   return (
-    <div className={styles.graph} data-testid="graph">
+    <div className={styles.graph} data-testid="graph" ref={box}>
       <ReactFlow<EditorNode, EditorEdge>
         nodes={nodes}
         edges={edges}
@@ -172,6 +221,10 @@ export default function GraphView({ draft, platform, check, allSensors, selectio
         isValidConnection={isValidConnection}
         onDelete={onDeleted}
         onNodeDragStop={onNodeDragStop}
+        onInit={(flowInstance) => {
+          instance.current = flowInstance;
+        }}
+        multiSelectionKeyCode={["Shift", "Control", "Meta"]}
         onNodeClick={(_event, node) => {
           onSelect({ type: node.type, name: node.data.name });
         }}
