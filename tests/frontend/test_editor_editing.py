@@ -174,3 +174,22 @@ def test_cut_removes_what_paste_and_duplicate_bring_back_under_fresh_names(signe
     expect(page.get_by_test_id("check-verdict")).not_to_have_text("not checked yet")
     page.keyboard.press("Control+z")
     expect(page.get_by_test_id("processor-home_2")).to_have_count(0)
+
+
+def test_ctrl_s_asks_for_a_message_first_and_then_saves(signed_in):
+    page = signed_in
+    model_id = open_model(page)
+    before, _ = head_document(page, model_id)
+    page.get_by_test_id("processor-avoid_obstacle").click()
+    type_at_end_of(page, "w_avoid = 0.0;", " // by key")
+    page.keyboard.press("Control+s")  # from inside the code editor, without a message yet
+    expect(page.get_by_label("Save message")).to_be_focused()
+    assert head_document(page, model_id)[0] == before
+    page.keyboard.type("saved with the keyboard")
+    page.keyboard.press("Control+s")
+    expect(page.get_by_role("status")).to_contain_text("saved as revision")
+    expect(page.get_by_label("Save message")).to_have_value("")
+    head, stored = head_document(page, model_id)
+    assert head != before and "w_avoid = 0.0; // by key" in processor_code(stored, "avoid_obstacle")
+    revision = page.request.get(f"/api/models/{model_id}/revisions/{head}").json()
+    assert revision["message"] == "saved with the keyboard"

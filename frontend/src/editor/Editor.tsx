@@ -111,6 +111,8 @@ export default function Editor({ modelId }: { modelId: number }) {
   const [selection, setSelection] = useState<Selection | null>(null);
   const graph = useRef<GraphControl>(null);
   const [editNotice, setEditNotice] = useState<string | null>(null); // what copy, cut or paste did
+  const [saveMessage, setSaveMessage] = useState("");
+  const messageField = useRef<HTMLInputElement>(null);
   const [allSensors, setAllSensors] = useState(false);
   const [reveal, setReveal] = useState<Schemas["Diagnostic"] | null>(null); // whose place the code editor shows
 
@@ -222,6 +224,14 @@ export default function Editor({ modelId }: { modelId: number }) {
     if (fragment) pasteFragment(fragment);
     else setEditNotice("nothing pasted: the clipboard holds no processors or states of the model format");
   };
+  /** Ctrl+S: saves with the message given; without one, the message field is asked for it first. */
+  const saveByKey = async () => {
+    if (!saveMessage.trim() && document.activeElement !== messageField.current) {
+      messageField.current?.focus();
+      return;
+    }
+    if (await saving.save(saveMessage)) setSaveMessage("");
+  };
   /** A keyboard command; false leaves the key to the browser (Ctrl+C with nothing selected copies text). */
   const runCommand = (command: Command): boolean => {
     const selected = picked();
@@ -231,6 +241,9 @@ export default function Editor({ modelId }: { modelId: number }) {
         return true;
       case "redo":
         redo();
+        return true;
+      case "save":
+        void saveByKey();
         return true;
       case "selectAll":
         graph.current?.selectAll();
@@ -328,6 +341,9 @@ export default function Editor({ modelId }: { modelId: number }) {
           notice={saving.status.notice}
           error={saving.status.error}
           conflict={saving.status.conflict}
+          message={saveMessage}
+          onMessage={setSaveMessage}
+          messageField={messageField}
           onSave={saving.save}
           onLoadHead={async () => {
             if (await saving.loadHead(model.default_branch)) liveRef.current?.sendDocument();

@@ -1,6 +1,6 @@
 // Saving the draft as a revision: a message and Save; when someone else saved first (409), what
 // happened, and the two ways on: keep the draft on a new branch, or load their head instead.
-import { useState, type SyntheticEvent } from "react";
+import { useState, type Ref, type SyntheticEvent } from "react";
 import type { Schemas } from "../api";
 import styles from "./SavePanel.module.css";
 
@@ -12,24 +12,40 @@ interface Props {
   notice: string | null;
   error: string | null;
   conflict: Schemas["Conflict"] | null;
+  /** The save message, kept by the editor (Ctrl+S saves with it), and its field. */
+  message: string;
+  onMessage: (message: string) => void;
+  messageField: Ref<HTMLInputElement>;
   /** Save with `message` (on a new branch, if named); true once stored. */
   onSave: (message: string, branch?: string) => Promise<boolean>;
   onLoadHead: () => Promise<void>;
 }
 
-export default function SavePanel({ dirty, busy, base, branch, notice, error, conflict, onSave, onLoadHead }: Props) {
-  const [message, setMessage] = useState("");
+export default function SavePanel({
+  dirty,
+  busy,
+  base,
+  branch,
+  notice,
+  error,
+  conflict,
+  message,
+  onMessage,
+  messageField,
+  onSave,
+  onLoadHead,
+}: Props) {
   const [branchName, setBranchName] = useState("");
   const [confirming, setConfirming] = useState(false);
 
   const save = async (event: SyntheticEvent) => {
     event.preventDefault();
-    if (await onSave(message)) setMessage("");
+    if (await onSave(message)) onMessage("");
   };
   const saveBranch = async (event: SyntheticEvent) => {
     event.preventDefault();
     if (await onSave(message, branchName.trim())) {
-      setMessage("");
+      onMessage("");
       setBranchName("");
     }
   };
@@ -48,13 +64,14 @@ export default function SavePanel({ dirty, busy, base, branch, notice, error, co
         </span>
         <input
           aria-label="Save message"
-          placeholder="What changed?"
+          placeholder="What changed? (Ctrl+S saves)"
+          ref={messageField}
           value={message}
           onChange={(e) => {
-            setMessage(e.target.value);
+            onMessage(e.target.value);
           }}
         />
-        <button type="submit" className="primary" disabled={busy}>
+        <button type="submit" className="primary" disabled={busy} title="Save the draft as a new revision (Ctrl+S)">
           Save
         </button>
         {notice && (
