@@ -193,3 +193,53 @@ def test_ctrl_s_asks_for_a_message_first_and_then_saves(signed_in):
     assert head != before and "w_avoid = 0.0; // by key" in processor_code(stored, "avoid_obstacle")
     revision = page.request.get(f"/api/models/{model_id}/revisions/{head}").json()
     assert revision["message"] == "saved with the keyboard"
+
+
+def test_a_draft_the_service_refuses_is_never_shown_as_ok_and_says_why_by_name(signed_in):
+    page = signed_in
+    open_model(page)
+    status = page.get_by_test_id("draft-status")
+    expect(status).to_have_text("checked ok")
+    page.get_by_test_id("processor-avoid_obstacle").click()
+    code_editor(page).get_by_text("w_avoid = 0.0;").click()
+    page.keyboard.press("End")
+    page.keyboard.insert_text(" // " + "x" * 70_000)  # 70 kB of code: more than the service takes
+    expect(page.get_by_test_id("check-status")).to_have_attribute("data-state", "refused")
+    expect(status).to_contain_text("refused by the service: code longer than")
+    expect(page.get_by_test_id("check-verdict")).to_have_count(0)  # no "ok" of a draft nobody checked
+
+    save(page, "too much code")
+    expect(page.get_by_test_id("save-error")).to_contain_text(
+        "not saved: processor avoid_obstacle: code of 70"
+    )
+    expect(status).to_contain_text("refused by the service: processor avoid_obstacle: code of 70")
+    click_empty_graph(page)
+    page.keyboard.press("Control+z")
+    expect(status).to_have_text("checked ok")
+
+
+def test_a_schema_error_names_the_processor_and_the_field_in_words(signed_in):
+    page = signed_in
+    open_model(page)
+    page.get_by_test_id("processor-goalie").click()
+    field = page.get_by_test_id("processor-panel").get_by_label("Level", exact=True)
+    field.fill("-3")
+    field.press("Enter")
+    expect(page.get_by_test_id("check-status")).to_have_attribute("data-state", "errors")
+    expect(page.get_by_test_id("draft-status")).to_have_text("checked: 1 error")
+    diagnostic = page.get_by_test_id("diagnostic").filter(has_text="E001")
+    expect(diagnostic).to_contain_text("processor goalie: level must be 0 or more")
+    expect(diagnostic).not_to_contain_text("processors[")
+
+
+def test_the_status_says_not_connected_once_the_service_stops(signed_in, service):
+    page = signed_in
+    open_model(page)
+    page.get_by_test_id("processor-avoid_obstacle").click()
+    type_at_end_of(page, "w_avoid = 0.0;", " // unsaved")
+    expect(page.get_by_test_id("draft-status")).to_have_text("unsaved, checked ok")
+    service.stop()
+    expect(page.get_by_test_id("check-status")).to_have_attribute("data-state", "offline")
+    expect(page.get_by_test_id("draft-status")).to_have_text("not connected (reconnecting)")
+    expect(page.get_by_test_id("check-verdict")).to_have_count(0)
+    expect(page.get_by_test_id("live-status")).to_contain_text("attempt")

@@ -1,6 +1,8 @@
-// The checker's answer for the draft as a status line: the connection, ok or the count of
-// problems, the check's time, and a message the service refused.
+// The status line of the draft: one status (status.ts: checked ok, errors, refused by the service,
+// not connected, unsaved) with the checker's verdict where there is a checked draft to speak of,
+// the connection, and the check's time.
 import type { Connection, ConnectionState, ShownCheck } from "./live";
+import { draftStatus, verdict, type DraftStatusKind } from "./status";
 import styles from "./CheckPanel.module.css";
 
 const CONNECTION: Record<ConnectionState, string> = {
@@ -15,28 +17,30 @@ const CONNECTION_CLASS: Partial<Record<ConnectionState, string>> = {
   reconnecting: styles.waiting,
   refused: "error",
 };
-
-export function plural(n: number, word: string): string {
-  return `${n} ${word}${n === 1 ? "" : "s"}`;
-}
-
-/** What the status line says of a check: "not checked yet", "ok", "2 errors", with its warnings. */
-export function verdict(check: ShownCheck | null): string {
-  if (!check) return "not checked yet";
-  const errors = check.diagnostics.filter((d) => d.severity === "error").length;
-  const warnings = check.diagnostics.filter((d) => d.severity === "warning").length;
-  return `${errors ? plural(errors, "error") : "ok"}${warnings ? `, ${plural(warnings, "warning")}` : ""}`;
-}
+const STATUS_CLASS: Record<DraftStatusKind, string> = {
+  ok: styles.ok,
+  errors: "error",
+  refused: "error",
+  offline: styles.waiting,
+  unsaved: styles.unsaved,
+  checking: "muted",
+};
 
 interface Props {
   check: ShownCheck | null;
   connection: Connection;
   sent: number;
   overtaken: number;
+  /** Why the service refused the latest draft or the last save, in words. */
+  refused: string | null;
+  dirty: boolean;
+  /** A problem of the page itself (the model or its platform could not be loaded). */
   error: string | null;
 }
 
-export function StatusLine({ check, connection, sent, overtaken, error }: Props) {
+export function StatusLine({ check, connection, sent, overtaken, refused, dirty, error }: Props) {
+  const status = draftStatus({ connection, check, refused, dirty });
+  const checked = check && (status.kind === "ok" || status.kind === "errors" || status.kind === "unsaved");
   const errors = (check?.diagnostics ?? []).filter((d) => d.severity === "error").length;
   const answered = check?.seq ?? 0;
   const detail = connection.detail
@@ -48,19 +52,26 @@ export function StatusLine({ check, connection, sent, overtaken, error }: Props)
     <div
       className={styles.status}
       data-testid="check-status"
+      data-state={status.kind}
       data-ok={check ? String(!errors) : undefined}
       data-sent={sent}
       data-answered={answered}
       data-overtaken={overtaken}
     >
-      <span className={CONNECTION_CLASS[connection.state]} data-testid="live-status">
+      <span className={CONNECTION_CLASS[connection.state] ?? "muted"} data-testid="live-status">
         {CONNECTION[connection.state]}
         {detail}
       </span>
-      <span className={errors ? "error" : styles.ok} data-testid="check-verdict">
-        {verdict(check)}
-      </span>
-      {check?.elapsed_ms !== undefined && <span className="muted">checked in {check.elapsed_ms} ms</span>}
+      <strong className={`${styles.verdict} ${STATUS_CLASS[status.kind]}`} data-testid="draft-status">
+        {status.text}
+        {checked && (
+          <>
+            {" "}
+            <span data-testid="check-verdict">{verdict(check)}</span>
+          </>
+        )}
+      </strong>
+      {checked && check.elapsed_ms !== undefined && <span className="muted">checked in {check.elapsed_ms} ms</span>}
       {connection.state === "live" && sent > answered && <span className="muted">checking…</span>}
       {error && (
         <span className="error" role="alert">

@@ -29,6 +29,7 @@ import SavePanel from "./SavePanel";
 import { useSaving } from "./saving";
 import StatePanel, { type StateInfo } from "./StatePanel";
 import StructurePanel from "./StructurePanel";
+import { diagnosticInWords } from "./wording";
 import styles from "./Editor.module.css";
 import side from "./SidePanel.module.css";
 
@@ -319,7 +320,7 @@ export default function Editor({ modelId }: { modelId: number }) {
     );
   }
 
-  const diagnostics = check?.diagnostics ?? [];
+  const diagnostics = (check?.diagnostics ?? []).map(diagnosticInWords);
   const processor = selection?.type === "processor" ? findProcessor(draft, selection.name) : undefined;
   const state = selection?.type === "state" ? selection.name : null;
 
@@ -360,7 +361,15 @@ export default function Editor({ modelId }: { modelId: number }) {
           all sensors
         </label>
       </header>
-      <StatusLine check={check} connection={connection} sent={sent} overtaken={overtaken} error={liveError ?? loadError} />
+      <StatusLine
+        check={check}
+        connection={connection}
+        sent={sent}
+        overtaken={overtaken}
+        refused={(saving.status.refused?.draft === draft ? saving.status.refused.why : null) ?? liveError}
+        dirty={dirty}
+        error={loadError}
+      />
       <div className={styles.body}>
         <GraphView
           draft={draft}

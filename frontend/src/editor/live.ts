@@ -5,6 +5,7 @@
 import { useEffect, useRef, useState, type RefObject } from "react";
 import { socketUrl, type Schemas } from "../api";
 import type { ModelDocument } from "./document";
+import { namesIn, refusalInWords } from "./wording";
 
 const DEBOUNCE_MS = 150;
 const RETRY_MS = [250, 500, 1000, 2000, 4000];
@@ -131,10 +132,11 @@ export class LiveCheck {
   }
 }
 
-/** Why the service refused a draft, as the status line says it. */
-export function refusal(answer: Schemas["LiveError"]): string {
-  const where = answer.loc.join(".");
-  return `the service refused the draft${where ? ` at ${where}` : ""}: ${answer.error}`;
+/** Why the service refused a message, in the words of the model (`draft`: the one it was about);
+ * a place outside the document (a code edit's fields) goes unsaid. */
+export function refusal(answer: Schemas["LiveError"], draft: ModelDocument | null): string {
+  const [head, ...place] = answer.loc;
+  return head === "document" ? refusalInWords(place, answer.error, namesIn(draft)) : answer.error;
 }
 
 /**
@@ -159,7 +161,7 @@ export function useLiveCheck(modelId: number, enabled: boolean, draftRef: RefObj
           setError(null);
         } else {
           setCheck((c) => (c ? { ...c, seq: answer.seq } : c));
-          setError(refusal(answer));
+          setError(refusal(answer, draftRef.current));
         }
       },
       onStatus: setConnection,

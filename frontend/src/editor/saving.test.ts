@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import type { Schemas } from "../api";
-import { isConflict, keptBranch, revisionBody, targetBranch } from "./saving";
+import { isConflict, keptBranch, revisionBody, saveRefusal, targetBranch } from "./saving";
 
 describe("saving's pure parts", () => {
   it("saves on the branch named for this save, else on the draft's, else the default", () => {
@@ -26,5 +26,21 @@ describe("saving's pure parts", () => {
   it("keeps the default branch as null", () => {
     expect(keptBranch("main", "main")).toBeNull();
     expect(keptBranch("keeper/mine", "main")).toBe("keeper/mine");
+  });
+});
+
+describe("a refused save", () => {
+  const document = { processors: [{ name: "goal_line" }, { name: "goalie" }] };
+  it("names the processor of a place in the document", () => {
+    const body = {
+      detail: [{ loc: ["body", "document", "processors", 1, "code"], msg: "code of 70000 characters, more than the limit of 65536" }],
+    };
+    expect(saveRefusal(body, 413, document)).toBe("processor goalie: code of 70000 characters, more than the limit of 65536");
+  });
+
+  it("says other refusals as the service does", () => {
+    const body = { detail: [{ loc: ["body", "branch"], msg: "String should match pattern '^[a-z]'" }] };
+    expect(saveRefusal(body, 422, document)).toBe("branch: String should match pattern '^[a-z]'");
+    expect(saveRefusal({ detail: "your role (viewer) may not write" }, 403, document)).toBe("your role (viewer) may not write");
   });
 });

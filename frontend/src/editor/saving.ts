@@ -3,15 +3,34 @@
 import { useCallback, useState, type RefObject } from "react";
 import { client, describeError, okKeepingFloats, type Schemas } from "../api";
 import type { ModelDocument } from "./document";
+import { namesIn, refusalInWords } from "./wording";
 
-/** Where saving stands: busy, what the last save or load said, a conflict that holds the draft. */
+/** Where saving stands: busy, what the last save or load said, why the service refused the last
+ * save (of which draft), a conflict that holds the draft. */
 export interface SaveStatus {
   busy: boolean;
   notice: string | null;
   error: string | null;
+  refused: { why: string; draft: ModelDocument } | null;
   conflict: Schemas["Conflict"] | null;
 }
-export const IDLE: SaveStatus = { busy: false, notice: null, error: null, conflict: null };
+export const IDLE: SaveStatus = { busy: false, notice: null, error: null, refused: null, conflict: null };
+
+interface FieldProblem {
+  loc?: (string | number)[];
+  msg?: string;
+}
+
+/** Why the service refused a save, in words: the document's places by the names of `document`
+ * (["body", "document", "processors", 3, "code"] -> "processor goalie: code of …"), others as
+ * the service says them. */
+export function saveRefusal(body: unknown, status: number, document: ModelDocument): string {
+  const detail: unknown = body && typeof body === "object" && "detail" in body ? body.detail : null;
+  const problems = Array.isArray(detail) ? (detail as FieldProblem[]) : [];
+  const inDocument = (p: FieldProblem) => p.loc?.[0] === "body" && p.loc[1] === "document";
+  if (!problems.length || !problems.every(inDocument)) return describeError(body, status);
+  return problems.map((p) => refusalInWords((p.loc ?? []).slice(2), p.msg ?? "", namesIn(document))).join("; ");
+}
 
 /** The branch a draft goes to: the one named for this save, else the one it is on; null (the
  * model's default branch) when neither is. */
@@ -65,7 +84,7 @@ export function useSaving(
     const document = draftRef.current;
     if (document === null || base === null) return false;
     const onBranch = targetBranch(newBranch, branch);
-    setStatus((s) => ({ ...s, busy: true, notice: null, error: null }));
+    setStatus((s) => ({ ...s, busy: true, notice: null, error: null, refused: null }));
     try {
       const { data, error, response } = await client.POST("/api/models/{model_id}/revisions", {
         params: { path: { model_id: modelId } },
@@ -79,7 +98,8 @@ export function useSaving(
       if (isConflict(response.status, error)) {
         setStatus({ ...IDLE, conflict: error });
       } else {
-        setStatus((s) => ({ ...s, busy: false, error: `not saved: ${describeError(error, response.status)}` }));
+        const why = saveRefusal(error, response.status, document);
+        setStatus((s) => ({ ...s, busy: false, error: `not saved: ${why}`, refused: { why, draft: document } }));
       }
     } catch (e) {
       setStatus((s) => ({ ...s, busy: false, error: `not saved: ${e instanceof Error ? e.message : String(e)}` }));
