@@ -64,7 +64,8 @@ export default function SavePanel({
         </span>
         <input
           aria-label="Save message"
-          placeholder="What changed? (Ctrl+S saves)"
+          placeholder="What changed?"
+          title="The message of the new revision; Ctrl+S saves"
           ref={messageField}
           value={message}
           onChange={(e) => {
