@@ -1,11 +1,13 @@
 // The node editor of a stored model: the hypergraph of the draft, the selected processor's code,
 // live validation of every change, and saving as a new revision. The draft lives here and only
-// here changes; nothing but "Load head" (after asking) ever replaces it.
+// here changes, each change through `change`, one step of the undo history (draft.ts); nothing but
+// undo, redo and "Load head" (after asking) puts another document in its place.
 import { useCallback, useEffect, useMemo, useRef, useState } from "react";
 import { client, okKeepingFloats, type Schemas } from "../api";
 import { DiagnosticTable, ScheduleList } from "../check/Diagnostics";
 import { useLeaveGuard } from "../routes";
 import { StatusLine } from "./CheckPanel";
+import * as clipboard from "./clipboard";
 import {
   actuatorsOf,
   findProcessor,
@@ -15,9 +17,11 @@ import {
   type ModelDocument,
   type PlatformDocument,
 } from "./document";
+import { useDraft } from "./draft";
 import * as edits from "./edits";
 import type { EditorEdge, EditorNode, ConnectionEdit } from "./graph";
-import GraphView, { type Selection } from "./GraphView";
+import GraphView, { type GraphControl, type Selection } from "./GraphView";
+import { useCommandKeys, type Command } from "./keys";
 import { useLiveCheck } from "./live";
 import { nameProblem } from "./names";
 import ProcessorPanel from "./ProcessorPanel";
@@ -25,6 +29,7 @@ import SavePanel from "./SavePanel";
 import { useSaving } from "./saving";
 import StatePanel, { type StateInfo } from "./StatePanel";
 import StructurePanel from "./StructurePanel";
+import { diagnosticInWords } from "./wording";
 import styles from "./Editor.module.css";
 import side from "./SidePanel.module.css";
 
@@ -66,25 +71,55 @@ function useLeaveWarning(dirty: boolean) {
 
 const message = (e: unknown) => (e instanceof Error ? e.message : String(e));
 
+/** How a change reaches the checker: the whole draft, nothing (moves; code goes as typed), and
+ * the history group it joins (one step for a run of typing). */
+interface ChangeOptions {
+  check?: "document" | "none";
+  group?: string;
+}
+
+/** The processors and declared states among the nodes selected in the graph. */
+function pickedOf(nodes: EditorNode[], draft: ModelDocument): clipboard.Picked {
+  return {
+    processors: nodes.flatMap((n) => (n.type === "processor" ? [n.data.name] : [])),
+    states: nodes.flatMap((n) => (n.type === "state" && findState(draft, n.data.name) ? [n.data.name] : [])),
+  };
+}
+
+function UndoButtons({ undo, redo }: { undo: (() => void) | null; redo: (() => void) | null }) {
+  return (
+    <span className={styles.history}>
+      <button type="button" title="Undo the last change of the draft (Ctrl+Z)" disabled={!undo} onClick={undo ?? undefined}>
+        ↶ Undo
+      </button>
+      <button
+        type="button"
+        title="Redo the change undone last (Ctrl+Shift+Z or Ctrl+Y)"
+        disabled={!redo}
+        onClick={redo ?? undefined}
+      >
+        ↷ Redo
+      </button>
+    </span>
+  );
+}
+
 export default function Editor({ modelId }: { modelId: number }) {
   const [model, setModel] = useState<Schemas["ModelDetail"] | null>(null);
   const [platform, setPlatform] = useState<PlatformDocument | null>(null);
   const [loadError, setLoadError] = useState<string | null>(null);
-  const [draft, setDraft] = useState<ModelDocument | null>(null);
-  const draftRef = useRef<ModelDocument | null>(null);
+  const { draft, draftRef, codeKey, set: setDraft, load: loadDraft, replace: replaceDraft, ...history } = useDraft();
   const [selection, setSelection] = useState<Selection | null>(null);
-  const [codeKey, setCodeKey] = useState(0); // a new one re-creates the code editor: the draft was replaced
+  const graph = useRef<GraphControl>(null);
+  const [editNotice, setEditNotice] = useState<string | null>(null); // what copy, cut or paste did
+  const [saveMessage, setSaveMessage] = useState("");
+  const messageField = useRef<HTMLInputElement>(null);
   const [allSensors, setAllSensors] = useState(false);
   const [reveal, setReveal] = useState<Schemas["Diagnostic"] | null>(null); // whose place the code editor shows
 
-  const replaceDraft = useCallback((document: ModelDocument) => {
-    draftRef.current = document;
-    setDraft(document);
-    setCodeKey((k) => k + 1);
-  }, []);
   const saving = useSaving(modelId, draftRef, replaceDraft);
   const { loaded: savedAs } = saving;
-  const { client: live, check, setCheck, connection, error: liveError, sent, overtaken } = useLiveCheck(
+  const { client: liveRef, check, setCheck, connection, error: liveError, sent, overtaken } = useLiveCheck(
     modelId,
     model !== null,
     draftRef,
@@ -110,7 +145,7 @@ export default function Editor({ modelId }: { modelId: number }) {
         if (request.signal.aborted) return;
         setPlatform(found);
         setCheck(detail.check);
-        replaceDraft(detail.document);
+        loadDraft(detail.document);
         savedAs(detail.revision.id, detail.document);
         setModel(detail);
       } catch (e) {
@@ -120,36 +155,120 @@ export default function Editor({ modelId }: { modelId: number }) {
     return () => {
       request.abort();
     };
-  }, [modelId, replaceDraft, savedAs, setCheck]);
+  }, [modelId, loadDraft, savedAs, setCheck]);
 
-  /** A structural change: the whole draft goes to the checker. */
+  /** Every change of the draft: one step of the undo history; the whole draft goes to the checker
+   * unless `check` says otherwise. */
   const change = useCallback(
-    (edit: (draft: ModelDocument) => ModelDocument) => {
-      if (draftRef.current === null) return;
-      const next = edit(draftRef.current);
-      if (next === draftRef.current) return;
-      draftRef.current = next;
-      setDraft(next);
-      live.current?.sendDocument();
+    (edit: (draft: ModelDocument) => ModelDocument, { check: checking = "document", group }: ChangeOptions = {}) => {
+      if (setDraft(edit, group) && checking === "document") liveRef.current?.sendDocument();
     },
-    [live],
+    [setDraft, liveRef],
   );
-  const onMoved = useCallback((positions: Record<string, edits.Point>) => {
-    if (draftRef.current === null) return;
-    const next = edits.setPositions(draftRef.current, positions); // positions need no check
-    draftRef.current = next;
-    setDraft(next);
-  }, []);
+  const onMoved = useCallback(
+    (positions: Record<string, edits.Point>) => {
+      change((d) => edits.setPositions(d, positions), { check: "none" }); // positions need no check
+    },
+    [change],
+  );
   const onCode = useCallback(
     (name: string, code: string) => {
-      if (draftRef.current === null) return;
-      const next = edits.setCode(draftRef.current, name, code);
-      draftRef.current = next;
-      setDraft(next);
-      live.current?.sendCode(name, code);
+      change((d) => edits.setCode(d, name, code), { check: "none", group: `code:${name}` });
+      liveRef.current?.sendCode(name, code);
     },
-    [live],
+    [change, liveRef],
   );
+  /** Undo or redo one step: the draft the history gives goes to the checker whole. */
+  const undo = () => {
+    if (history.undo()) liveRef.current?.sendDocument();
+  };
+  const redo = () => {
+    if (history.redo()) liveRef.current?.sendDocument();
+  };
+
+  /** The selection's processors and declared states, or null when none is selected. */
+  const picked = (): clipboard.Picked | null => {
+    const nodes = graph.current?.selected() ?? [];
+    const found = draftRef.current ? pickedOf(nodes, draftRef.current) : null;
+    return found && (found.processors.length || found.states.length) ? found : null;
+  };
+  /** `fragment` pasted into the draft in the visible area, the pasted nodes selected. */
+  const pasteFragment = (fragment: clipboard.Fragment) => {
+    const into = draftRef.current;
+    if (into === null) return;
+    const check = (name: string, processor: boolean) => nameProblem(name, into, platform, { processor });
+    const at = graph.current?.visibleCentre() ?? [0, 0];
+    const pasted = clipboard.paste(into, fragment, check, at);
+    change(() => pasted.draft);
+    graph.current?.selectNext(pasted.names);
+    setEditNotice(`pasted ${pasted.names.join(", ")}`);
+  };
+  const copy = async (what: clipboard.Picked, verb: string) => {
+    if (draftRef.current === null) return;
+    const fragment = clipboard.fragmentOf(draftRef.current, what);
+    try {
+      await navigator.clipboard.writeText(clipboard.fragmentText(fragment, model?.name ?? "a model"));
+      setEditNotice(`${verb} ${[...fragment.processors, ...fragment.states].map((n) => n.name).join(", ")}`);
+    } catch (e) {
+      setEditNotice(`not ${verb}: the clipboard cannot be written (${message(e)})`);
+    }
+  };
+  const pasteClipboard = async () => {
+    let text: string;
+    try {
+      text = await navigator.clipboard.readText();
+    } catch (e) {
+      setEditNotice(`nothing pasted: the clipboard cannot be read (${message(e)})`);
+      return;
+    }
+    const fragment = clipboard.readFragment(text);
+    if (fragment) pasteFragment(fragment);
+    else setEditNotice("nothing pasted: the clipboard holds no processors or states of the model format");
+  };
+  /** Ctrl+S: saves with the message given; without one, the message field is asked for it first. */
+  const saveByKey = async () => {
+    if (!saveMessage.trim() && document.activeElement !== messageField.current) {
+      messageField.current?.focus();
+      return;
+    }
+    if (await saving.save(saveMessage)) setSaveMessage("");
+  };
+  /** A keyboard command; false leaves the key to the browser (Ctrl+C with nothing selected copies text). */
+  const runCommand = (command: Command): boolean => {
+    const selected = picked();
+    switch (command) {
+      case "undo":
+        undo();
+        return true;
+      case "redo":
+        redo();
+        return true;
+      case "save":
+        void saveByKey();
+        return true;
+      case "selectAll":
+        graph.current?.selectAll();
+        return true;
+      case "paste":
+        void pasteClipboard();
+        return true;
+      case "copy":
+      case "cut":
+      case "duplicate":
+        if (!selected) return false;
+        if (command === "copy") void copy(selected, "copied");
+        if (command === "cut") {
+          void copy(selected, "cut");
+          change((d) => clipboard.withoutFragment(d, selected));
+          setSelection(null);
+        }
+        if (command === "duplicate" && draftRef.current) pasteFragment(clipboard.fragmentOf(draftRef.current, selected));
+        return true;
+      default:
+        return false;
+    }
+  };
+  useCommandKeys(runCommand);
   /** Rename processor or state `from` (`type`) to `to`: why not, or null once it is done. */
   const onRename = useCallback(
     (type: Selection["type"], from: string, to: string): string | null => {
@@ -161,7 +280,7 @@ export default function Editor({ modelId }: { modelId: number }) {
       setReveal(null);
       return null;
     },
-    [change, platform],
+    [change, draftRef, platform],
   );
   const onEdit = useCallback(
     (edit: ConnectionEdit) => {
@@ -201,7 +320,7 @@ export default function Editor({ modelId }: { modelId: number }) {
     );
   }
 
-  const diagnostics = check?.diagnostics ?? [];
+  const diagnostics = (check?.diagnostics ?? []).map(diagnosticInWords);
   const processor = selection?.type === "processor" ? findProcessor(draft, selection.name) : undefined;
   const state = selection?.type === "state" ? selection.name : null;
 
@@ -209,6 +328,12 @@ export default function Editor({ modelId }: { modelId: number }) {
     <div className={styles.editor} data-testid="editor">
       <header className={styles.bar}>
         <h2>{model.name}</h2>
+        <UndoButtons undo={history.canUndo ? undo : null} redo={history.canRedo ? redo : null} />
+        {editNotice && (
+          <span className="muted" data-testid="edit-notice" aria-live="polite">
+            {editNotice}
+          </span>
+        )}
         <SavePanel
           dirty={dirty}
           busy={saving.status.busy}
@@ -217,9 +342,12 @@ export default function Editor({ modelId }: { modelId: number }) {
           notice={saving.status.notice}
           error={saving.status.error}
           conflict={saving.status.conflict}
+          message={saveMessage}
+          onMessage={setSaveMessage}
+          messageField={messageField}
           onSave={saving.save}
           onLoadHead={async () => {
-            if (await saving.loadHead(model.default_branch)) live.current?.sendDocument();
+            if (await saving.loadHead(model.default_branch)) liveRef.current?.sendDocument();
           }}
         />
         <label className={styles.toggle}>
@@ -233,7 +361,15 @@ export default function Editor({ modelId }: { modelId: number }) {
           all sensors
         </label>
       </header>
-      <StatusLine check={check} connection={connection} sent={sent} overtaken={overtaken} error={liveError ?? loadError} />
+      <StatusLine
+        check={check}
+        connection={connection}
+        sent={sent}
+        overtaken={overtaken}
+        refused={(saving.status.refused?.draft === draft ? saving.status.refused.why : null) ?? liveError}
+        dirty={dirty}
+        error={loadError}
+      />
       <div className={styles.body}>
         <GraphView
           draft={draft}
@@ -245,6 +381,7 @@ export default function Editor({ modelId }: { modelId: number }) {
           onEdit={onEdit}
           onDelete={onDelete}
           onMoved={onMoved}
+          ref={graph}
         />
         <aside className={side.side}>
           {processor && (

@@ -19,7 +19,7 @@ import {
   type Rect,
 } from "@xyflow/react";
 import "@xyflow/react/style.css";
-import { useCallback, useEffect, useMemo, useRef, useState } from "react";
+import { useCallback, useEffect, useImperativeHandle, useMemo, useRef, useState, type Ref } from "react";
 import { autoLayout } from "./autolayout";
 import { layoutOf, type Mapping, type ModelDocument, type PlatformDocument } from "./document";
 import type { Point } from "./edits";
@@ -45,6 +45,15 @@ import styles from "./GraphView.module.css";
 export interface Selection {
   type: "processor" | "state";
   name: string;
+}
+
+/** What the editor asks of the view: the nodes selected, selecting all or the nodes of names that
+ * the next drawing shows (pasted ones), and the middle of the visible area in flow coordinates. */
+export interface GraphControl {
+  selected: () => EditorNode[];
+  selectAll: () => void;
+  selectNext: (names: string[]) => void;
+  visibleCentre: () => Point;
 }
 
 /** What the view keeps of an item across drawings. */
@@ -117,11 +126,13 @@ interface Props {
   onEdit: (edit: ConnectionEdit) => void;
   onDelete: (removed: { nodes: EditorNode[]; edges: EditorEdge[] }) => void;
   onMoved: (positions: Record<string, Point>) => void;
+  ref?: Ref<GraphControl>;
 }
 
-export default function GraphView({ draft, platform, check, allSensors, selection, onSelect, onEdit, onDelete, onMoved }: Props) {
+export default function GraphView({ draft, platform, check, allSensors, selection, onSelect, onEdit, onDelete, onMoved, ref }: Props) {
   const pane = useRef<HTMLDivElement>(null);
   const [flowApi, setFlowApi] = useState<ReactFlowInstance<EditorNode, EditorEdge> | null>(null);
+  const instance = useRef<ReactFlowInstance<EditorNode, EditorEdge> | null>(null); // for the handle, which outlives renders
   // The visible part of the drawing, where new nodes go; kept as the user pans and zooms.
   const [view, setView] = useState<Rect | null>(null);
   const [pinned, setPinned] = useState<ReadonlySet<string>>(() => new Set());
@@ -163,10 +174,15 @@ export default function GraphView({ draft, platform, check, allSensors, selectio
   const [edges, setEdges] = useState<EditorEdge[]>(flow.edges);
   // A new drawing is merged into what React Flow shows as it renders (React's way to adjust state
   // to a changed prop: https://react.dev/learn/you-might-not-need-an-effect).
+  const [selectNext, setSelectNext] = useState<Set<string> | null>(null);
   if (drawn !== flow) {
     setDrawn(flow);
-    setNodes((previous) => merge(previous, flow.nodes));
+    setNodes((previous) => {
+      const merged = merge(previous, flow.nodes);
+      return selectNext ? merged.map((n) => ({ ...n, selected: selectNext.has(n.data.name) })) : merged;
+    });
     setEdges((previous) => merge(previous, flow.edges));
+    if (selectNext) setSelectNext(null);
   }
 
   const classes = useMemo(
@@ -235,6 +251,7 @@ export default function GraphView({ draft, platform, check, allSensors, selectio
   const onInit = useCallback(
     (api: ReactFlowInstance<EditorNode, EditorEdge>) => {
       setFlowApi(api);
+      instance.current = api;
       openAtReadableZoom(api, shown.current);
     },
     [openAtReadableZoom],
@@ -259,6 +276,26 @@ export default function GraphView({ draft, platform, check, allSensors, selectio
     }
   }, [edges, pinned, onMoved, flowApi, openAtReadableZoom]);
 
+  useImperativeHandle(
+    ref,
+    () => ({
+      selected: () => shown.current.filter((n) => n.selected),
+      selectAll: () => {
+        setNodes((nds) => nds.map((n) => (n.selected ? n : { ...n, selected: true })));
+      },
+      selectNext: (names) => {
+        setSelectNext(new Set(names));
+      },
+      visibleCentre: () => {
+        const rect = pane.current?.getBoundingClientRect();
+        const centre = { x: rect ? rect.left + rect.width / 2 : 0, y: rect ? rect.top + rect.height / 2 : 0 };
+        const at = instance.current?.screenToFlowPosition(centre) ?? centre;
+        return [at.x, at.y];
+      },
+    }),
+    [],
+  );
+
   return (
     <div className={`${styles.graph} ${lit ? styles.focusing : ""}`} data-testid="graph" ref={pane}>
       <PinToggle value={togglePin}>
@@ -280,6 +317,7 @@ export default function GraphView({ draft, platform, check, allSensors, selectio
           }}
           onInit={onInit}
           onMoveEnd={onMoveEnd}
+          multiSelectionKeyCode={["Shift", "Control", "Meta"]}
           deleteKeyCode={["Backspace", "Delete"]}
           minZoom={0.1}
         >
