@@ -112,6 +112,8 @@ def measure(service: Service, model_id: int, processors: int) -> dict:
         figures["pan"] = frame_figures(page.evaluate(STOP_FRAMES))
 
         node = page.locator(".react-flow__node-processor").filter(visible=True).first.bounding_box()
+        if node is None:
+            raise RuntimeError("no processor on the screen to drag")
         page.evaluate(START_FRAMES)
         _drag(page, (node["x"] + node["width"] / 2, node["y"] + node["height"] / 2), (120, 80))
         page.wait_for_timeout(300)  # the drop: the draft and the next drawing
