@@ -4,7 +4,7 @@
 // ELK runs on the page's thread and is slow on big graphs (seconds at 270 nodes, minutes at 800),
 // so past ELK_MAX_NODES the quick layered pass of layout.ts places them instead (the same stages,
 // without ELK's crossing reduction).
-import ELK, { type ElkNode } from "elkjs/lib/elk.bundled.js";
+import type { ElkNode } from "elkjs/lib/elk.bundled.js";
 import type { XYPosition } from "@xyflow/react";
 import { placeNodes, SIZE, type Placeable } from "./layout";
 
@@ -17,7 +17,10 @@ export interface LayoutLink {
   team?: boolean;
 }
 
-const elk = new ELK();
+
+/** ELK, loaded on the first auto-layout: it is 1.5 MB of the bundle that opening a page never needs. */
+let loaded: Promise<{ layout: (graph: ElkNode) => Promise<ElkNode> }> | null = null;
+const elk = () => (loaded ??= import("elkjs/lib/elk.bundled.js").then(({ default: ELK }) => new ELK()));
 
 /** The most nodes ELK lays out; a bigger graph gets the quick layered pass. */
 export const ELK_MAX_NODES = 300;
@@ -112,7 +115,7 @@ async function laidOut(nodes: Layable[], edges: LayoutLink[]): Promise<Map<strin
       .filter((e) => !isTeam(e) && ids.has(e.source) && ids.has(e.target) && e.source !== e.target)
       .map((e, i) => ({ id: `e${i}`, sources: [e.source], targets: [e.target] })),
   };
-  const laid = await elk.layout(graph);
+  const laid = await (await elk()).layout(graph);
   return new Map((laid.children ?? []).map((child) => [child.id, { x: Math.round(child.x ?? 0), y: Math.round(child.y ?? 0) }]));
 }
 
