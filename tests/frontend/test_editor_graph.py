@@ -186,3 +186,38 @@ def test_the_dark_theme_keeps_the_graph_and_legend_readable(signed_in, tmp_path)
     assert background != text
     page.get_by_test_id("processor-goalie").click()
     shot(page, tmp_path, "dark")
+
+
+def flow_places(page, testids) -> dict[str, str]:
+    """Where React Flow draws each node in the drawing's coordinates (its transform), by test id."""
+    return {
+        t: page.get_by_test_id(t).evaluate("e => e.closest('.react-flow__node').style.transform")
+        for t in testids
+    }
+
+
+def test_auto_layout_is_one_step_that_undo_takes_back_and_redo_does_again(signed_in):
+    page = signed_in
+    open_model(page, fit=False)
+    testids = ["state-ir", "processor-ball_bearing", "processor-goalie", "processor-keep_goal", "state-u"]
+    before = flow_places(page, testids)
+    page.get_by_role("button", name="Auto-layout").click()
+    expect(page.get_by_test_id("base")).to_contain_text("unsaved changes")
+    expect(page.get_by_role("button", name="Auto-layout")).to_be_enabled()
+    laid_out = flow_places(page, testids)
+    assert laid_out != before
+
+    page.keyboard.press("Control+z")
+    page.wait_for_function(
+        "([id, place]) => document.querySelector(`[data-testid='${id}']`).closest('.react-flow__node')"
+        ".style.transform === place",
+        arg=["processor-goalie", before["processor-goalie"]],
+    )
+    assert flow_places(page, testids) == before
+    page.get_by_role("button", name="Redo").click()
+    page.wait_for_function(
+        "([id, place]) => document.querySelector(`[data-testid='${id}']`).closest('.react-flow__node')"
+        ".style.transform === place",
+        arg=["processor-goalie", laid_out["processor-goalie"]],
+    )
+    assert flow_places(page, testids) == laid_out

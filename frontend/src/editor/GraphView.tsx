@@ -80,9 +80,8 @@ interface Drawing {
 }
 
 /** Where a drawing showed the nodes that had no stored place, as layout entries. */
-function shownPlaces(drawing: Drawing | null): Mapping {
+function shownPlaces(drawing: Drawing): Mapping {
   const places: Mapping = {};
-  if (drawing === null) return places;
   for (const n of drawing.nodes) if (!(n.data.name in drawing.layout)) places[n.data.name] = [n.position.x, n.position.y];
   return places;
 }
@@ -146,17 +145,19 @@ export default function GraphView({ draft, platform, check, allSensors, selectio
   useEffect(() => {
     latest.current = draft;
   });
-  // The drawing shown last: a node it placed without a stored place stays there, so that only
-  // new nodes are placed (in the visible area), and nothing jumps when the user has panned.
+  // The drawing shown last, and where each node without a stored place was first shown: such a
+  // node stays there, so that only new nodes are placed (in the visible area), nothing jumps when
+  // the user has panned, and undoing a layout puts those nodes back where they were before it.
   const [drawn, setDrawn] = useState<Drawing | null>(null);
+  const [firstPlaces, setFirstPlaces] = useState<Mapping>({});
   const placed = useMemo(() => {
     const layout = layoutOf(draft);
-    const shown = { ...draft, layout: { ...shownPlaces(drawn), ...layout } };
+    const shown = { ...draft, layout: { ...firstPlaces, ...layout } };
     const drawing = draftToFlow(shown, platform, JSON.parse(order) as string[], { allSensors, view });
     return { nodes: drawing.nodes, edges: drawing.edges, layout };
     // Drawn again only when `structure` says so (see above), not on every keystroke of code, nor
     // when the view moves or the last drawing is kept (both only place the nodes that are new).
-    // eslint-disable-next-line react-hooks/exhaustive-deps -- `draft`, `drawn` and `view` are read, `structure` decides
+    // eslint-disable-next-line react-hooks/exhaustive-deps -- `draft`, `firstPlaces` and `view` are read, `structure` decides
   }, [structure, order, platform, allSensors]);
   const current = selection ? (selection.type === "processor" ? processorId : stateId)(selection.name) : null;
   const lit: Lit | null = useMemo(() => litBy(current, placed.edges), [current, placed]);
@@ -177,6 +178,7 @@ export default function GraphView({ draft, platform, check, allSensors, selectio
   const [selectNext, setSelectNext] = useState<Set<string> | null>(null);
   if (drawn !== flow) {
     setDrawn(flow);
+    setFirstPlaces((before) => ({ ...shownPlaces(flow), ...before }));
     setNodes((previous) => {
       const merged = merge(previous, flow.nodes);
       return selectNext ? merged.map((n) => ({ ...n, selected: selectNext.has(n.data.name) })) : merged;
