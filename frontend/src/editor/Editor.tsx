@@ -235,7 +235,6 @@ export default function Editor({ modelId }: { modelId: number }) {
   };
   /** A keyboard command; false leaves the key to the browser (Ctrl+C with nothing selected copies text). */
   const runCommand = (command: Command): boolean => {
-    const selected = picked();
     switch (command) {
       case "undo":
         undo();
@@ -254,7 +253,8 @@ export default function Editor({ modelId }: { modelId: number }) {
         return true;
       case "copy":
       case "cut":
-      case "duplicate":
+      case "duplicate": {
+        const selected = picked();
         if (!selected) return false;
         if (command === "copy") void copy(selected, "copied");
         if (command === "cut") {
@@ -264,6 +264,7 @@ export default function Editor({ modelId }: { modelId: number }) {
         }
         if (command === "duplicate" && draftRef.current) pasteFragment(clipboard.fragmentOf(draftRef.current, selected));
         return true;
+      }
       default:
         return false;
     }

@@ -131,7 +131,6 @@ interface Props {
 export default function GraphView({ draft, platform, check, allSensors, selection, onSelect, onEdit, onDelete, onMoved, ref }: Props) {
   const pane = useRef<HTMLDivElement>(null);
   const [flowApi, setFlowApi] = useState<ReactFlowInstance<EditorNode, EditorEdge> | null>(null);
-  const instance = useRef<ReactFlowInstance<EditorNode, EditorEdge> | null>(null); // for the handle, which outlives renders
   // The visible part of the drawing, where new nodes go; kept as the user pans and zooms.
   const [view, setView] = useState<Rect | null>(null);
   const [pinned, setPinned] = useState<ReadonlySet<string>>(() => new Set());
@@ -253,7 +252,6 @@ export default function GraphView({ draft, platform, check, allSensors, selectio
   const onInit = useCallback(
     (api: ReactFlowInstance<EditorNode, EditorEdge>) => {
       setFlowApi(api);
-      instance.current = api;
       openAtReadableZoom(api, shown.current);
     },
     [openAtReadableZoom],
@@ -288,14 +286,9 @@ export default function GraphView({ draft, platform, check, allSensors, selectio
       selectNext: (names) => {
         setSelectNext(new Set(names));
       },
-      visibleCentre: () => {
-        const rect = pane.current?.getBoundingClientRect();
-        const centre = { x: rect ? rect.left + rect.width / 2 : 0, y: rect ? rect.top + rect.height / 2 : 0 };
-        const at = instance.current?.screenToFlowPosition(centre) ?? centre;
-        return [at.x, at.y];
-      },
+      visibleCentre: () => (view ? [view.x + view.width / 2, view.y + view.height / 2] : [0, 0]),
     }),
-    [],
+    [view],
   );
 
   return (
